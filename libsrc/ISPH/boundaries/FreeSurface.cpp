@@ -1,0 +1,98 @@
+#include "ISPH/boundaries/FreeSurface.hpp"
+
+#include "ISPH/boundaries/FreeSurfaceMirror.hpp"
+
+#include <algorithm>
+
+#include <cmath>
+
+namespace ISPH
+{
+
+FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0, scalar dp)
+    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0), contactDistance_(1.5 * dp)
+{
+    if (!(gamma_ > 0 && gamma_ < 1))
+    {
+        dict.error("densityRatio", "gamma of eq. 15 must lie between 0 and 1 (0.9 to 0.98 in the paper)");
+    }
+}
+
+std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& particles,
+                                const std::vector<scalar>& sigma, std::vector<std::uint8_t>& flag,
+                                std::vector<scalar>& normalX, std::vector<scalar>& normalZ) const
+{
+    const auto n = static_cast<long>(particles.size());
+    const scalar threshold = gamma_ * sigma0_;
+    std::size_t flagged = 0;
+#pragma omp parallel for schedule(static) reduction(+ : flagged)
+    for (long i = 0; i < n; ++i)
+    {
+        const bool surface = particles.kind[i] == ParticleKind::fluid && sigma[i] <= threshold;
+        flag[i] = surface ? 1 : 0;
+        normalX[i] = 0;
+        normalZ[i] = 0;
+        if (!surface)
+        {
+            continue;
+        }
+        ++flagged;
+        // From the fluid alone; at a contact line (a wall particle closer than 1.5 dp) the
+        // surface meets the wall at a right angle: the component along the wall's normal is
+        // removed (wall particles above the water line would otherwise tilt it).
+        scalar gx = 0;
+        scalar gz = 0;
+        int wall = -1;
+        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+        {
+            const int j = list.neighbour[k];
+            if (particles.kind[j] == ParticleKind::fluid)
+            {
+                const scalar c = list.dWdr[k] / list.r[k];
+                gx += c * list.dx[k];
+                gz += c * list.dz[k];
+            }
+            else if (list.r[k] < contactDistance_ && (wall < 0 || list.r[k] < list.r[wall]))
+            {
+                wall = k;
+            }
+        }
+        if (wall >= 0)
+        {
+            const int b = list.neighbour[wall];
+            const scalar along = gx * particles.wallNormalX[b] + gz * particles.wallNormalZ[b];
+            gx -= along * particles.wallNormalX[b];
+            gz -= along * particles.wallNormalZ[b];
+        }
+        const scalar length = std::sqrt(gx * gx + gz * gz);
+        if (length > 0)
+        {
+            normalX[i] = -gx / length;
+            normalZ[i] = -gz / length;
+        }
+    }
+    return flagged;
+}
+
+void FreeSurface::completeSupport(const NeighbourList& list, ParticleSet& particles,
+                                  FlowFields& fields) const
+{
+    const auto n = static_cast<long>(particles.size());
+    // The mirrors' densities need the raw sigma of the neighbours: collect first (into ax).
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        fields.ax[i] = fields.sigma[i];
+        forEachMirror(list, particles, fields, static_cast<std::size_t>(i),
+                      [&](std::size_t, scalar, scalar, scalar, scalar W, scalar) { fields.ax[i] += W; });
+        fields.curvature[i] = fields.freeSurface[i] ? std::clamp(sigma0_ / fields.ax[i], 0.5, 2.0) : 1.0;
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        fields.sigma[i] = fields.ax[i];
+        particles.rho[i] = particles.mass[i] * fields.sigma[i];
+    }
+}
+
+} // namespace ISPH

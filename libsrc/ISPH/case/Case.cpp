@@ -1,0 +1,128 @@
+#include "ISPH/case/Case.hpp"
+
+#include "ISPH/core/Error.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace ISPH
+{
+
+TimeControl TimeControl::read(const Dictionary& dict)
+{
+    TimeControl t;
+    t.application = dict.getOrDefault<word>("application", "");
+    t.startFrom = dict.getWordOrDefault("startFrom", {"startTime", "latestTime"}, "latestTime");
+    t.startTime = dict.getOrDefault<scalar>("startTime", 0.0);
+    t.endTime = dict.get<scalar>("endTime");
+    t.deltaT = dict.get<scalar>("deltaT");
+    t.writeControl = dict.getWordOrDefault("writeControl",
+                                           {"timeStep", "runTime", "adjustableRunTime"},
+                                           "adjustableRunTime");
+    t.writeInterval = dict.get<scalar>("writeInterval");
+    t.timePrecision = dict.getOrDefault<int>("timePrecision", 6);
+    if (!(t.endTime > t.startTime))
+    {
+        dict.error("endTime", "must be larger than startTime (" + formatScalar(t.startTime) + ")");
+    }
+    if (!(t.deltaT > 0))
+    {
+        dict.error("deltaT", "must be positive");
+    }
+    if (!(t.writeInterval > 0))
+    {
+        dict.error("writeInterval", "must be positive");
+    }
+    if (t.writeControl == "timeStep" && std::floor(t.writeInterval) != t.writeInterval)
+    {
+        dict.error("writeInterval", "must be a whole number of steps with writeControl timeStep");
+    }
+    if (t.timePrecision < 1 || t.timePrecision > 17)
+    {
+        dict.error("timePrecision", "must be between 1 and 17");
+    }
+    return t;
+}
+
+Case::Case(const std::string& root) : root_(root)
+{
+    namespace fs = std::filesystem;
+    if (!fs::is_directory(root))
+    {
+        throw FatalError("case directory '" + root + "' does not exist");
+    }
+    if (!exists("system/controlDict"))
+    {
+        throw FatalError("'" + root + "' is not a case directory: no " + path("system/controlDict"));
+    }
+    controlDict_ = std::make_shared<Dictionary>(readDict("system/controlDict"));
+    time_ = TimeControl::read(*controlDict_);
+}
+
+std::string Case::path(const std::string& relative) const
+{
+    if (root_ == "." || root_ == "./" || root_.empty())
+    {
+        return relative;
+    }
+    return (std::filesystem::path(root_) / relative).string();
+}
+
+bool Case::exists(const std::string& relative) const
+{
+    return std::filesystem::exists(path(relative));
+}
+
+Dictionary Case::readDict(const std::string& relative) const
+{
+    if (!exists(relative))
+    {
+        throw FatalError("cannot find " + path(relative));
+    }
+    return Dictionary::readFile(path(relative));
+}
+
+std::vector<TimeFolder> Case::timeFolders() const
+{
+    return listTimeFolders(root_, "particles.vtp");
+}
+
+TimeFolder Case::startFolder() const
+{
+    const auto folders = timeFolders();
+    if (folders.empty())
+    {
+        throw FatalError("case '" + root_ +
+                         "' has no time folder with particles.vtp: run blockParticles first");
+    }
+    if (time_.startFrom == "latestTime")
+    {
+        return folders.back();
+    }
+    for (const auto& folder : folders)
+    {
+        if (std::abs(folder.value - time_.startTime) <= 1e-12 * std::max(1.0, std::abs(time_.startTime)))
+        {
+            return folder;
+        }
+    }
+    controlDict_->error("startTime", "no time folder " + timeName(time_.startTime) +
+                                         " with particles.vtp in the case");
+}
+
+vector Case::readGravity() const
+{
+    const Dictionary g = readDict("constant/g");
+    g.findEntry("dimensions"); // accepted and ignored, as OpenFOAM users write it
+    const vector value = g.get<vector>("value");
+    g.reportUnused(std::cerr);
+    return value;
+}
+
+int Case::reportUnused(std::ostream& out) const
+{
+    return controlDict_->reportUnused(out);
+}
+
+} // namespace ISPH

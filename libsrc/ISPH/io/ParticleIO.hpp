@@ -1,0 +1,35 @@
+#pragma once
+// Particles as VTK XML PolyData (<time>/particles.vtp: binary appended, zlib-compressed,
+// written through the VTK library) and the ParaView collection particles.pvd.
+
+#include "ISPH/particles/ParticleSet.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ISPH
+{
+
+/// An extra per-particle array to write beside the particle state (e.g. a free-surface flag).
+struct OutputField
+{
+    std::string name;
+    const std::vector<scalar>* values;
+};
+
+/// Writes the particles to `path` atomically. Points are (x, 0, z) so that ParaView shows
+/// the vertical plane; arrays: U (u, 0, w), p, rho, mass, phase, kind, id, wallNormal,
+/// wallDistance, plus `extra`. `time` is stored as the field-data array TimeValue.
+void writeParticles(const std::string& path, const ParticleSet& particles, scalar time,
+                    const std::vector<OutputField>& extra = {});
+
+/// Reads a file written by writeParticles. Throws FatalError naming the file when it is
+/// missing, unreadable or lacks an array. `time`, when given, receives the stored TimeValue
+/// (unchanged when the file has none).
+ParticleSet readParticles(const std::string& path, scalar* time = nullptr);
+
+/// Rewrites <caseDir>/particles.pvd atomically listing every time folder of the case that
+/// holds particles.vtp, in time order.
+void writeCollection(const std::string& caseDir);
+
+} // namespace ISPH

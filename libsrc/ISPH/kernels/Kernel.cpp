@@ -1,0 +1,37 @@
+#include "ISPH/kernels/Kernel.hpp"
+
+#include "ISPH/dictionary/Dictionary.hpp"
+
+namespace ISPH
+{
+
+Kernel::Kernel(scalar h) : h_(h)
+{
+    if (!(h > 0))
+    {
+        throw FatalError("Kernel: smoothing length h must be > 0, got " + formatScalar(h));
+    }
+}
+
+std::unique_ptr<Kernel> Kernel::New(const Dictionary& dict, scalar dp)
+{
+    const word type = dict.getOrDefault<word>("type", "hybrid");
+    if (!KernelRegistry::has(type))
+    {
+        dict.error("type",
+                   "unknown kernel '" + type + "'; valid kernels are: " + KernelRegistry::names());
+    }
+    const scalar hOverDp = dict.getOrDefault<scalar>("hOverDp", 1.3);
+    if (!(hOverDp > 0))
+    {
+        dict.error("hOverDp", "must be > 0, got " + formatScalar(hOverDp));
+    }
+    if (!(dp > 0))
+    {
+        throw FatalError(dict.name() + ": particle spacing dp must be > 0, got " +
+                         formatScalar(dp));
+    }
+    return KernelRegistry::create(type, dict.name() + ": keyword 'type'", dict, hOverDp * dp);
+}
+
+} // namespace ISPH

@@ -1,0 +1,281 @@
+#include "ISPH/pressure/PressurePoissonEquation.hpp"
+
+#include "ISPH/boundaries/FreeSurfaceMirror.hpp"
+#include "ISPH/sph/InterParticleAverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ISPH
+{
+
+namespace
+{
+bool isUnknown(const ParticleSet& particles, const FlowFields& fields, std::size_t i)
+{
+    return particles.kind[i] == ParticleKind::fluid && !fields.freeSurface[i];
+}
+
+/// w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) > 0 (eq. 9).
+inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& particles,
+                              const FlowFields& fields, std::size_t i, int k)
+{
+    const int j = list.neighbour[k];
+    return -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
+           (list.r[k] * (particles.rho[i] + particles.rho[j]));
+}
+} // namespace
+
+PressurePoissonEquation::PressurePoissonEquation(const Dictionary& dict)
+    : solver_(PoissonSolver::New(dict))
+{
+}
+
+void PressurePoissonEquation::assemble(const NeighbourList& list, const ParticleSet& particles,
+                                       const FlowFields& fields)
+{
+    const std::size_t n = particles.size();
+    rowOf_.resize(n);
+    particleOf_.clear();
+    surface_.clear();
+    rows_ = 0;
+    bool dirichlet = false;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (isUnknown(particles, fields, i))
+        {
+            rowOf_[i] = rows_++;
+            particleOf_.push_back(static_cast<int>(i));
+        }
+        else
+        {
+            rowOf_[i] = -1;
+            if (particles.kind[i] == ParticleKind::fluid)
+            {
+                surface_.push_back(static_cast<int>(i));
+                dirichlet = true;
+            }
+        }
+    }
+    singular_ = !dirichlet;
+    dirichlet_ = dirichlet;
+
+    // Pass 1: row lengths (the diagonal plus the unknown neighbours).
+    rowLength_.resize(static_cast<std::size_t>(rows_));
+#pragma omp parallel for schedule(static)
+    for (int row = 0; row < rows_; ++row)
+    {
+        const int i = particleOf_[row];
+        int length = 1;
+        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+        {
+            length += rowOf_[list.neighbour[k]] >= 0 ? 1 : 0;
+        }
+        rowLength_[row] = length;
+    }
+    matrix_.resize(rows_, rows_);
+    int* outer = matrix_.outerIndexPtr();
+    outer[0] = 0;
+    for (int row = 0; row < rows_; ++row)
+    {
+        outer[row + 1] = outer[row] + rowLength_[row];
+    }
+    matrix_.resizeNonZeros(outer[rows_]);
+    outer = matrix_.outerIndexPtr();
+    int* inner = matrix_.innerIndexPtr();
+    scalar* value = matrix_.valuePtr();
+
+    // Pass 2: weights w_ij; Dirichlet neighbours (P = 0) add to the diagonal only; boundary
+    // neighbours (Neumann) go to the right-hand side.
+#pragma omp parallel for schedule(static)
+    for (int row = 0; row < rows_; ++row)
+    {
+        const int i = particleOf_[row];
+        int at = outer[row];
+        const int diagonalAt = at++;
+        scalar diagonal = 0;
+        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+        {
+            const int j = list.neighbour[k];
+            if (particles.kind[j] != ParticleKind::fluid)
+            {
+                continue;
+            }
+            const scalar weight = laplacianWeight(list, particles, fields, i, k);
+            diagonal += weight;
+            if (rowOf_[j] >= 0)
+            {
+                inner[at] = rowOf_[j];
+                value[at] = -weight;
+                ++at;
+            }
+        }
+        // Mirror particles beyond the free surface (eqs. 17, 19): the image j' of neighbour j
+        // has P_j' = -P_j, so its term w (P_i + P_j) adds w to the diagonal and +w to column j.
+        forEachMirror(list, particles, fields, i, [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr) {
+            const scalar weight = -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
+                                  (d * (particles.rho[i] + particles.rho[j]));
+            diagonal += weight;
+            if (j == static_cast<std::size_t>(i))
+            {
+                diagonal += weight;
+                return;
+            }
+            const int column = rowOf_[j];
+            for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
+            {
+                if (inner[a] == column)
+                {
+                    value[a] += weight;
+                    break;
+                }
+            }
+        });
+        inner[diagonalAt] = row;
+        value[diagonalAt] = diagonal > 0 ? diagonal : 1.0; // an isolated unknown: P_i = 0
+        // Eigen expects increasing column indices within a row: insertion sort (short rows).
+        for (int a = outer[row] + 1; a < outer[row + 1]; ++a)
+        {
+            const int column = inner[a];
+            const scalar v = value[a];
+            int b = a - 1;
+            while (b >= outer[row] && inner[b] > column)
+            {
+                inner[b + 1] = inner[b];
+                value[b + 1] = value[b];
+                --b;
+            }
+            inner[b + 1] = column;
+            value[b + 1] = v;
+        }
+    }
+}
+
+void PressurePoissonEquation::setSource(const NeighbourList& list, const ParticleSet& particles,
+                                        const FlowFields& fields, const std::vector<scalar>& u,
+                                        const std::vector<scalar>& w, scalar dt, vector g)
+{
+    rhs_.resize(rows_);
+    scalar sumSquares = 0;
+    scalar sum = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sumSquares, sum)
+    for (int row = 0; row < rows_; ++row)
+    {
+        const int i = particleOf_[row];
+        // Velocity gradient sums and the correction matrix (eq. 35) over the fluid support:
+        // M = sum_j V_j grad W_ij (x) (r_j - r_i), grad u = M^-1 sum_j V_j (u_j - u_i) grad W_ij.
+        scalar mxx = 0, mxz = 0, mzx = 0, mzz = 0;
+        scalar dudx = 0, dudz = 0, dwdx = 0, dwdz = 0;
+        scalar neumann = 0;
+        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+        {
+            const int j = list.neighbour[k];
+            if (particles.kind[j] != ParticleKind::fluid)
+            {
+                neumann += laplacianWeight(list, particles, fields, i, k) *
+                           neumannPressureDifference(list, particles, u, w, dt, g, i, k);
+                continue;
+            }
+            const scalar volume = 1 / fields.sigma[j];
+            const scalar share = 2 * fields.mu[j] / std::max(fields.mu[i] + fields.mu[j], 1e-300);
+            const scalar c = volume * list.dWdr[k] / list.r[k]; // grad W = c (dx, dz)
+            const scalar du = share * (u[j] - u[i]);
+            const scalar dw = share * (w[j] - w[i]);
+            mxx -= c * list.dx[k] * list.dx[k];
+            mxz -= c * list.dx[k] * list.dz[k];
+            mzx -= c * list.dz[k] * list.dx[k];
+            mzz -= c * list.dz[k] * list.dz[k];
+            dudx += c * du * list.dx[k];
+            dudz += c * du * list.dz[k];
+            dwdx += c * dw * list.dx[k];
+            dwdz += c * dw * list.dz[k];
+        }
+        scalar divergence = dudx + dwdz; // uncorrected (lattice-normalised) form
+        const scalar det = mxx * mzz - mxz * mzx;
+        if (det > 0.05)
+        {
+            // div u = tr(grad u M^-1): (grad u)_ab = sum_c B_ac (M^-1)_cb.
+            const scalar ixx = mzz / det, ixz = -mxz / det, izx = -mzx / det, izz = mxx / det;
+            divergence = dudx * ixx + dudz * izx + dwdx * ixz + dwdz * izz;
+        }
+        // Eq. 10 is eq. 9 divided by sigma_i: the row holds div(u)_i / sigma_i.
+        rhs_[row] = -divergence / (dt * fields.sigma[i]) - neumann;
+        sumSquares += divergence * divergence;
+        sum += rhs_[row];
+    }
+    divergenceRms_ = rows_ > 0 ? std::sqrt(sumSquares / rows_) : 0.0;
+    if (singular_ && rows_ > 0)
+    {
+        // Without a Dirichlet node the matrix has the constants as null space: make the
+        // system consistent by removing the source's mean.
+        rhs_.array() -= sum / rows_;
+    }
+}
+
+PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure)
+{
+    x_.resize(rows_);
+    for (int row = 0; row < rows_; ++row)
+    {
+        x_[row] = pressure[particleOf_[row]];
+    }
+    // The mirror terms make the rows next to the free surface slightly non-symmetric.
+    const auto result = solver_->solve(matrix_, rhs_, x_, !dirichlet_);
+    const scalar mean = singular_ && rows_ > 0 ? x_.mean() : 0.0;
+    for (int row = 0; row < rows_; ++row)
+    {
+        pressure[particleOf_[row]] = x_[row] - mean;
+    }
+    for (int i : surface_)
+    {
+        pressure[i] = 0;
+    }
+    return result;
+}
+
+void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
+                             const FlowFields& fields, const std::vector<scalar>& pressure,
+                             const std::vector<scalar>& u, const std::vector<scalar>& w, scalar dt,
+                             vector g, std::vector<scalar>& ax, std::vector<scalar>& az)
+{
+    const auto n = static_cast<long>(particles.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != ParticleKind::fluid)
+        {
+            continue;
+        }
+        const bool surface = fields.freeSurface[i];
+        const scalar curvature = surface ? fields.curvature[i] : 1.0;
+        const scalar sigmaI = fields.sigma[i];
+        const scalar rhoI = particles.rho[i];
+        scalar gx = 0;
+        scalar gz = 0;
+        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+        {
+            const int j = list.neighbour[k];
+            const bool boundary = particles.kind[j] != ParticleKind::fluid;
+            const scalar pj = boundary ? pressure[i] - neumannPressureDifference(list, particles, u, w, dt, g, i, k)
+                                       : pressure[j];
+            const scalar rhoJ = boundary ? rhoI : particles.rho[j];
+            // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16).
+            const scalar average = (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ);
+            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) * average / list.r[k];
+            gx += c * list.dx[k];
+            gz += c * list.dz[k];
+        }
+        // Mirror particles beyond the free surface (eqs. 16, 18), pressure -P_j.
+        forEachMirror(list, particles, fields, i, [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr) {
+            const scalar rhoJ = particles.rho[j];
+            const scalar average = (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
+            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr) * average;
+            gx += c * ex;
+            gz += c * ez;
+        });
+        ax[i] -= gx / particles.mass[i];
+        az[i] -= gz / particles.mass[i];
+    }
+}
+
+} // namespace ISPH

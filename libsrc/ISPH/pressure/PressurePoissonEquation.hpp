@@ -1,0 +1,109 @@
+#pragma once
+// The pressure Poisson equation of the projection step in inter-particle-average form,
+// eqs. 9-10 (with eq. 24's interface factor k = 1 for one phase):
+//   sum_j 2 A_ij / r_ij (P_i - P_j) / (rho_i + rho_j) = (1/dt) div(u*)_i / sigma_i
+// The unknowns are the fluid particles off the free surface; free-surface particles are
+// Dirichlet nodes P = 0 (section 3.1). The wall row and the dummy rows (section 3.3) carry
+// the Neumann condition of the projection, u^{n+1}.n = u_wall.n, i.e.
+//   grad P . n = rho (u* - u_wall) . n / dt     (plus the hydrostatic rho (g.t) along the wall):
+// a boundary neighbour b of particle i takes the pressure P_b = P_i + G_ib . (r_b - r_i)
+// with that target gradient G_ib, so its term moves to the right-hand side and the matrix
+// stays symmetric. The hydrostatic state is then an exact fixed point of the discrete
+// scheme. Written with positive weights w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) the matrix
+// is symmetric positive (semi-)definite:
+//   sum_{j fluid} w_ij (P_i - P_j) = -(1/dt) div(u*)_i / sigma_i - sum_{b boundary} w_ib G_ib . r_ib .
+// The divergence is eq. 10's with the inter-particle velocity of eq. 8 in its consistent
+// form, u_ij_bar - u_i = mu_j (u_j - u_i) / (mu_i + mu_j), over the fluid neighbours, with the
+// correction matrix L_i of eq. 35 so that it stays exact for a linear field where the
+// support is cut by a wall or the surface.
+
+#include "ISPH/neighbours/NeighbourList.hpp"
+#include "ISPH/particles/ParticleSet.hpp"
+#include "ISPH/pressure/PoissonSolver.hpp"
+#include "ISPH/solver/FlowFields.hpp"
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace ISPH
+{
+
+class PressurePoissonEquation
+{
+public:
+    /// `dict` is the pressure sub-dictionary of system/isphSolution (the solver's settings).
+    explicit PressurePoissonEquation(const Dictionary& dict);
+
+    /// Assembles the matrix at the current positions (pattern and values; no allocation once
+    /// the arrays have grown).
+    void assemble(const NeighbourList& list, const ParticleSet& particles,
+                  const FlowFields& fields);
+
+    /// Right-hand side for the velocities (u, w) being projected; `g` is the body force of
+    /// the hydrostatic wall term (the zero vector for a pressure increment).
+    void setSource(const NeighbourList& list, const ParticleSet& particles,
+                   const FlowFields& fields, const std::vector<scalar>& u,
+                   const std::vector<scalar>& w, scalar dt, vector g);
+
+    /// Solves, starting from `pressure` (warm start) and writing the solution back into it
+    /// for the unknown particles; free-surface particles get 0, boundary particles are left
+    /// alone.
+    PoissonSolver::SolveResult solve(std::vector<scalar>& pressure);
+
+    std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
+    /// RMS of the divergence of the last setSource (1/s).
+    scalar divergenceRms() const { return divergenceRms_; }
+    const PoissonSolver& solver() const { return *solver_; }
+    /// The assembled system, for tests: matrix, right-hand side, particle -> row (-1 if none).
+    const PoissonSolver::SparseMatrix& matrix() const { return matrix_; }
+    const Eigen::VectorXd& rhs() const { return rhs_; }
+    const std::vector<int>& rowOf() const { return rowOf_; }
+
+private:
+    std::unique_ptr<PoissonSolver> solver_;
+    PoissonSolver::SparseMatrix matrix_;
+    Eigen::VectorXd rhs_, x_;
+    std::vector<int> rowOf_;      // particle -> row, -1 when not an unknown
+    std::vector<int> particleOf_; // row -> particle
+    std::vector<int> surface_;    // the Dirichlet (free-surface) fluid particles
+    std::vector<int> rowLength_;
+    int rows_ = 0;
+    bool singular_ = false; // no Dirichlet node: pressure defined up to a constant
+    bool dirichlet_ = false; // a free surface: mirror terms, the matrix is not symmetric
+    scalar divergenceRms_ = 0;
+};
+
+/// The pressure acceleration -(grad P / rho)_i of every fluid particle, added to (ax, az).
+/// Off the surface eq. 6 (with the density-weighted inter-particle pressure of eq. 7):
+///   (grad P / rho)_i = (1/m_i) sum_j A_ij P_ij_bar e_ij ,  P_ij_bar = (rho_i P_j + rho_j
+///   P_i)/(rho_i + rho_j).
+/// On a free-surface particle s (P_s = 0) and next to it, the mirror particles complete the
+/// support (eqs. 16-18, FreeSurfaceMirror.hpp): each image j' adds A_ij' P_ij'_bar e_ij' with
+/// P_j' = -P_j; on the surface the sum is scaled by eq. 18's curvature factor
+/// (FreeSurface::completeSupport). For a flat surface, point mirrors through s (the paper's
+/// Fig. 1) and plane mirrors give the same normal gradient, (2/m_s) sum_j A_sj P_sj_bar e_sj.
+/// Boundary neighbours take the Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of the
+/// projected velocity (u, w) (see above), so the gradient sees the wall condition.
+void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
+                             const FlowFields& fields, const std::vector<scalar>& pressure,
+                             const std::vector<scalar>& u, const std::vector<scalar>& w, scalar dt,
+                             vector g, std::vector<scalar>& ax, std::vector<scalar>& az);
+
+/// P_i - P_b for the boundary neighbour b of particle i, pair k of the list (r_ib = r_i - r_b):
+/// G_ib . r_ib with G_ib = rho_i ((u_i - u_b).n_b / dt n_b + (g.t_b) t_b).
+inline scalar neumannPressureDifference(const NeighbourList& list, const ParticleSet& particles,
+                                        const std::vector<scalar>& u, const std::vector<scalar>& w,
+                                        scalar dt, vector g, std::size_t i, int k)
+{
+    const int b = list.neighbour[k];
+    const scalar nx = particles.wallNormalX[b];
+    const scalar nz = particles.wallNormalZ[b];
+    const scalar normal = ((u[i] - u[b]) * nx + (w[i] - w[b]) * nz) / dt;
+    const scalar tangential = -g.x * nz + g.z * nx; // g . t with t = (-n_z, n_x)
+    const scalar gx = normal * nx - tangential * nz;
+    const scalar gz = normal * nz + tangential * nx;
+    return particles.rho[i] * (gx * list.dx[k] + gz * list.dz[k]);
+}
+
+} // namespace ISPH

@@ -1,0 +1,473 @@
+#include "ISPH/setup/BlockParticles.hpp"
+
+#include "ISPH/core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace ISPH
+{
+
+namespace
+{
+
+/// Ray-casting point-in-polygon test (points on an edge count as inside for half the edges,
+/// which is irrelevant for lattice points at cell centres).
+bool insidePolygon(const std::vector<vector>& polygon, vector p)
+{
+    bool inside = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    {
+        const vector a = polygon[i];
+        const vector b = polygon[j];
+        if ((a.z > p.z) != (b.z > p.z) && p.x < (b.x - a.x) * (p.z - a.z) / (b.z - a.z) + a.x)
+        {
+            inside = !inside;
+        }
+    }
+    return inside;
+}
+
+std::string show(vector v)
+{
+    std::ostringstream out;
+    out << "(" << v.x << " " << v.z << ")";
+    return out.str();
+}
+
+} // namespace
+
+BlockParticles::BlockParticles(const Dictionary& dict, const Phases& phases, vector g)
+    : dict_(dict), phases_(phases), g_(g)
+{
+    dp_ = dict.get<scalar>("dp");
+    if (!(dp_ > 0))
+    {
+        dict.error("dp", "particle spacing must be positive");
+    }
+    staggered_ = dict.getWordOrDefault("lattice", {"square", "staggered"}, "square") == "staggered";
+    priority_ = dict.getWordOrDefault("overlap", {"error", "priority"}, "error") == "priority";
+    readFluid(dict.subDict("fluid"));
+    readWalls(dict.subDictOrEmpty("walls"));
+    if (dict.isDict("domain"))
+    {
+        domain_ = Domain::readBounds(dict.subDict("domain"), dp_);
+        domainGiven_ = true;
+    }
+    domain_.dp = dp_;
+}
+
+void BlockParticles::readFluid(const Dictionary& fluid)
+{
+    for (const auto& name : fluid.toc())
+    {
+        if (!fluid.isDict(name))
+        {
+            fluid.error(name, "expected a region sub-dictionary '" + name + " { type box; ... }'");
+        }
+        const Dictionary& r = fluid.subDict(name);
+        Region region;
+        region.name = name;
+        region.type = r.getWord("type", {"box", "polygon"});
+        region.phase = phases_.index(r.get<word>("phase"), r, "phase");
+        if (region.type == "box")
+        {
+            region.min = r.get<vector>("min");
+            region.max = r.get<vector>("max");
+            if (!(region.max.x > region.min.x && region.max.z > region.min.z))
+            {
+                r.error("max", "must be above and right of min " + show(region.min));
+            }
+            region.polygon = {region.min, {region.max.x, region.min.z}, region.max,
+                              {region.min.x, region.max.z}};
+        }
+        else
+        {
+            region.polygon = r.get<std::vector<vector>>("points");
+            if (region.polygon.size() < 3)
+            {
+                r.error("points", "a polygon needs at least 3 points");
+            }
+            region.min = region.max = region.polygon.front();
+            for (const auto& p : region.polygon)
+            {
+                region.min = {std::min(region.min.x, p.x), std::min(region.min.z, p.z)};
+                region.max = {std::max(region.max.x, p.x), std::max(region.max.z, p.z)};
+            }
+        }
+        regions_.push_back(region);
+    }
+    if (regions_.empty())
+    {
+        dict_.error("fluid", "no fluid region given");
+    }
+}
+
+void BlockParticles::readWalls(const Dictionary& walls)
+{
+    for (const auto& name : walls.toc())
+    {
+        if (!walls.isDict(name))
+        {
+            walls.error(name, "expected a wall sub-dictionary '" + name + " { type tank; ... }'");
+        }
+        const Dictionary& w = walls.subDict(name);
+        const word type = w.getWord("type", {"tank", "plate"});
+        Wall base;
+        base.name = name;
+        base.dummyRows = w.getOrDefault<int>("dummyRows", 2);
+        base.velocity = w.getOrDefault<vector>("velocity", vector{});
+        base.phase = w.found("phase") ? phases_.index(w.get<word>("phase"), w, "phase") : 0;
+        if (base.dummyRows < 0 || base.dummyRows > 10)
+        {
+            w.error("dummyRows", "must be between 0 and 10");
+        }
+        if (type == "plate")
+        {
+            base.start = w.get<vector>("start");
+            base.end = w.get<vector>("end");
+            base.normal = w.get<vector>("normal");
+            const vector along = base.end - base.start;
+            if (mag(along) < 0.5 * dp_)
+            {
+                w.error("end", "plate is shorter than dp/2");
+            }
+            if (mag(base.normal) == 0 || std::abs(dot(along, base.normal)) > 1e-9 * mag(along) * mag(base.normal))
+            {
+                w.error("normal", "must be a non-zero vector perpendicular to the plate");
+            }
+            base.normal = base.normal / mag(base.normal);
+            walls_.push_back(base);
+            continue;
+        }
+        const vector lo = w.get<vector>("min");
+        const vector hi = w.get<vector>("max");
+        if (!(hi.x > lo.x && hi.z > lo.z))
+        {
+            w.error("max", "must be above and right of min " + show(lo));
+        }
+        const auto open = w.getOrDefault<std::vector<word>>("open", {"top"});
+        auto closed = [&](const char* side) {
+            return std::find(open.begin(), open.end(), side) == open.end();
+        };
+        for (const auto& side : open)
+        {
+            if (side != "top" && side != "bottom" && side != "left" && side != "right")
+            {
+                w.error("open", "'" + side + "' is not a side (top bottom left right)");
+            }
+        }
+        auto addSide = [&](const char* side, vector start, vector end, vector normal,
+                           bool extendStart, bool extendEnd) {
+            Wall wall = base;
+            wall.name = name + "." + side;
+            wall.start = start;
+            wall.end = end;
+            wall.normal = normal;
+            wall.extendStart = extendStart;
+            wall.extendEnd = extendEnd;
+            walls_.push_back(wall);
+        };
+        if (closed("bottom"))
+        {
+            addSide("bottom", lo, {hi.x, lo.z}, {0, 1}, closed("left"), closed("right"));
+        }
+        if (closed("top"))
+        {
+            addSide("top", {lo.x, hi.z}, hi, {0, -1}, closed("left"), closed("right"));
+        }
+        if (closed("left"))
+        {
+            addSide("left", lo, {lo.x, hi.z}, {1, 0}, false, false);
+        }
+        if (closed("right"))
+        {
+            addSide("right", {hi.x, lo.z}, hi, {-1, 0}, false, false);
+        }
+    }
+}
+
+void BlockParticles::fillRegions(ParticleSet& particles, std::vector<int>& regionOf) const
+{
+    for (std::size_t r = 0; r < regions_.size(); ++r)
+    {
+        const Region& region = regions_[r];
+        const scalar rho = phases_[region.phase].rho;
+        const auto nx = static_cast<long>(std::ceil((region.max.x - region.min.x) / dp_ - 1e-9));
+        const auto nz = static_cast<long>(std::ceil((region.max.z - region.min.z) / dp_ - 1e-9));
+        std::size_t added = 0;
+        for (long k = 0; k < nz; ++k)
+        {
+            const scalar shift = (staggered_ && (k % 2 == 1)) ? 0.5 * dp_ : 0.0;
+            for (long i = 0; i < nx; ++i)
+            {
+                const vector p{region.min.x + (i + 0.5) * dp_ + shift,
+                               region.min.z + (k + 0.5) * dp_};
+                if (!insidePolygon(region.polygon, p))
+                {
+                    continue;
+                }
+                bool taken = false;
+                for (std::size_t earlier = 0; earlier < r && !taken; ++earlier)
+                {
+                    if (insidePolygon(regions_[earlier].polygon, p))
+                    {
+                        if (!priority_)
+                        {
+                            dict_.subDict("fluid").error(
+                                region.name, "fluid region '" + region.name +
+                                                 "' overlaps region '" + regions_[earlier].name +
+                                                 "' at " + show(p) +
+                                                 " (set 'overlap priority;' to let the earlier "
+                                                 "region win)");
+                        }
+                        taken = true;
+                    }
+                }
+                if (taken)
+                {
+                    continue;
+                }
+                particles.push(p.x, p.z, ParticleKind::fluid,
+                               static_cast<std::uint8_t>(region.phase), rho * dp_ * dp_, rho);
+                regionOf.push_back(static_cast<int>(r));
+                ++added;
+            }
+        }
+        if (added == 0)
+        {
+            dict_.subDict("fluid").error(region.name, "fluid region '" + region.name +
+                                                          "' holds no particle at dp " +
+                                                          formatScalar(dp_));
+        }
+    }
+}
+
+void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf) const
+{
+    for (std::size_t wi = 0; wi < walls_.size(); ++wi)
+    {
+        const Wall& wall = walls_[wi];
+        const vector along = wall.end - wall.start;
+        const vector tangent = along / mag(along);
+        const long n = std::max(1L, std::lround(mag(along) / dp_));
+        const int rows = 1 + wall.dummyRows;
+        const long first = wall.extendStart ? -rows : 0;
+        const long last = wall.extendEnd ? n + rows : n;
+        const scalar rho = phases_[wall.phase].rho;
+        for (long i = first; i < last; ++i)
+        {
+            const bool corner = i < 0 || i >= n;
+            for (int k = 0; k < rows; ++k)
+            {
+                const vector p = wall.start + tangent * ((i + 0.5) * dp_) - wall.normal * ((k + 0.5) * dp_);
+                const bool isWall = k == 0 && (!corner || i == -1 || i == n);
+                particles.push(p.x, p.z, isWall ? ParticleKind::wall : ParticleKind::dummy,
+                               static_cast<std::uint8_t>(wall.phase), rho * dp_ * dp_, rho);
+                const std::size_t j = particles.size() - 1;
+                particles.u[j] = wall.velocity.x;
+                particles.w[j] = wall.velocity.z;
+                particles.wallNormalX[j] = wall.normal.x;
+                particles.wallNormalZ[j] = wall.normal.z;
+                particles.wallDistance[j] = (k + 0.5) * dp_;
+                wallOf.push_back(static_cast<int>(wi));
+            }
+        }
+    }
+}
+
+void BlockParticles::removeWallOverlaps(ParticleSet& particles, const std::vector<int>& regionOf) const
+{
+    // A fluid particle overlaps a wall when it lies closer than dp/2 in front of the wall
+    // surface or inside the wall's rows, within the wall's extent.
+    std::vector<std::size_t> keep;
+    keep.reserve(particles.size());
+    const scalar tolerance = 1e-6 * dp_;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        bool overlaps = false;
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            const vector p{particles.x[i], particles.z[i]};
+            for (const Wall& wall : walls_)
+            {
+                const vector along = wall.end - wall.start;
+                const scalar length = mag(along);
+                const scalar s = dot(p - wall.start, along / length);
+                const scalar d = dot(p - wall.start, wall.normal);
+                const scalar thickness = (1 + wall.dummyRows) * dp_;
+                if (s > -tolerance && s < length + tolerance && d < 0.5 * dp_ - tolerance && d > -thickness)
+                {
+                    if (!priority_)
+                    {
+                        dict_.subDict("fluid").error(
+                            regions_[regionOf[i]].name,
+                            "fluid region '" + regions_[regionOf[i]].name + "' overlaps wall '" +
+                                wall.name + "' at " + show(p) +
+                                " (fluid must keep dp/2 from a wall surface; set 'overlap "
+                                "priority;' to drop such fluid particles)");
+                    }
+                    overlaps = true;
+                    break;
+                }
+            }
+        }
+        if (!overlaps)
+        {
+            keep.push_back(i);
+        }
+    }
+    if (keep.size() != particles.size())
+    {
+        particles.reorder(keep);
+        particles.resize(keep.size());
+    }
+}
+
+void BlockParticles::setInitialConditions(ParticleSet& particles) const
+{
+    const Dictionary& ic = dict_.subDictOrEmpty("initialConditions");
+    const word pressure = ic.getWordOrDefault("pressure", {"none", "hydrostatic", "taylorGreen"}, "none");
+    const word velocityField = ic.getWordOrDefault("velocityField", {"uniform", "taylorGreen"}, "uniform");
+    const vector velocity = ic.getOrDefault<vector>("velocity", vector{});
+    scalar amplitude = 1;
+    scalar length = 1;
+    if (pressure == "taylorGreen" || velocityField == "taylorGreen")
+    {
+        const Dictionary& tg = ic.subDict("taylorGreen");
+        amplitude = tg.get<scalar>("U");
+        length = tg.get<scalar>("L");
+    }
+    const scalar k = 2 * pi / length;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != ParticleKind::fluid)
+        {
+            continue;
+        }
+        if (velocityField == "taylorGreen")
+        {
+            // Taylor-Green vortex at t = 0: u = -U cos kx sin kz, w = U sin kx cos kz.
+            particles.u[i] = -amplitude * std::cos(k * particles.x[i]) * std::sin(k * particles.z[i]);
+            particles.w[i] = amplitude * std::sin(k * particles.x[i]) * std::cos(k * particles.z[i]);
+        }
+        else
+        {
+            particles.u[i] = velocity.x;
+            particles.w[i] = velocity.z;
+        }
+        if (pressure == "taylorGreen")
+        {
+            particles.p[i] = -0.25 * particles.rho[i] * amplitude * amplitude *
+                             (std::cos(2 * k * particles.x[i]) + std::cos(2 * k * particles.z[i]));
+        }
+    }
+    if (pressure != "hydrostatic")
+    {
+        return;
+    }
+    // Hydrostatic pressure by columns of the lattice: the weight of the fluid above a particle
+    // plus half its own cell, p_i = |g_z| (sum_above rho_j dp + rho_i dp / 2).
+    const scalar gz = std::abs(g_.z);
+    std::map<long, std::vector<std::size_t>> columns;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        columns[std::lround(2 * particles.x[i] / dp_)].push_back(i);
+    }
+    for (auto& item : columns)
+    {
+        auto& column = item.second;
+        std::sort(column.begin(), column.end(),
+                  [&](std::size_t a, std::size_t b) { return particles.z[a] > particles.z[b]; });
+        scalar above = 0;
+        scalar lowestFluidBottom = 0;
+        bool fluidSeen = false;
+        for (std::size_t i : column)
+        {
+            if (particles.kind[i] == ParticleKind::fluid)
+            {
+                particles.p[i] = gz * (above + 0.5 * particles.rho[i] * dp_);
+                above += particles.rho[i] * dp_;
+                lowestFluidBottom = particles.z[i] - 0.5 * dp_;
+                fluidSeen = true;
+            }
+            else if (fluidSeen)
+            {
+                particles.p[i] = gz * (above + particles.rho[i] * (lowestFluidBottom - particles.z[i]));
+            }
+        }
+    }
+}
+
+ParticleSet BlockParticles::generate()
+{
+    ParticleSet particles;
+    std::vector<int> regionOf;
+    std::vector<int> wallOf;
+    fillRegions(particles, regionOf);
+    removeWallOverlaps(particles, regionOf);
+    buildWalls(particles, wallOf);
+    setInitialConditions(particles);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.id[i] = static_cast<label>(i);
+    }
+    if (!domainGiven_)
+    {
+        // Default: the particles' bounding box, open upward by its own height (splashes) and
+        // by a few dp elsewhere.
+        vector lo{particles.x[0], particles.z[0]};
+        vector hi = lo;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            lo = {std::min(lo.x, particles.x[i]), std::min(lo.z, particles.z[i])};
+            hi = {std::max(hi.x, particles.x[i]), std::max(hi.z, particles.z[i])};
+        }
+        const scalar margin = 4 * dp_;
+        domain_.min = {lo.x - margin, lo.z - margin};
+        domain_.max = {hi.x + margin, hi.z + std::max(margin, hi.z - lo.z)};
+    }
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (!domain_.contains(particles.x[i], particles.z[i]))
+        {
+            dict_.error("domain", "particle at " + show({particles.x[i], particles.z[i]}) +
+                                      " lies outside the domain " + show(domain_.min) + " - " +
+                                      show(domain_.max));
+        }
+    }
+    return particles;
+}
+
+void BlockParticles::printSummary(const ParticleSet& particles, std::ostream& out) const
+{
+    out << "Particles: " << particles.size() << "  (dp = " << dp_ << " m, "
+        << (staggered_ ? "staggered" : "square") << " lattice)\n";
+    out << "    " << std::left << std::setw(12) << "phase" << std::right << std::setw(10) << "fluid"
+        << std::setw(10) << "wall" << std::setw(10) << "dummy" << "\n";
+    for (std::size_t ph = 0; ph < phases_.size(); ++ph)
+    {
+        std::size_t count[3] = {0, 0, 0};
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.phase[i] == ph)
+            {
+                ++count[static_cast<int>(particles.kind[i])];
+            }
+        }
+        out << "    " << std::left << std::setw(12) << phases_[ph].name << std::right
+            << std::setw(10) << count[0] << std::setw(10) << count[1] << std::setw(10) << count[2]
+            << "\n";
+    }
+    out << "Domain: " << show(domain_.min) << " to " << show(domain_.max);
+    if (domain_.periodicX || domain_.periodicZ)
+    {
+        out << ", periodic in" << (domain_.periodicX ? " x" : "") << (domain_.periodicZ ? " z" : "");
+    }
+    out << "\n";
+}
+
+} // namespace ISPH

@@ -1,0 +1,77 @@
+#include "ISPH/solver/RunReport.hpp"
+
+#include <cstdio>
+
+namespace ISPH
+{
+
+RunReport::RunReport(std::ostream& out, scalar startTime, scalar endTime, scalar progressInterval)
+    : out_(out), startTime_(startTime), endTime_(endTime), progressInterval_(progressInterval),
+      start_(Clock::now()), lastPrint_(start_)
+{
+}
+
+double RunReport::wallSeconds() const
+{
+    return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+const char* RunReport::stageName(Stage stage)
+{
+    static const char* names[] = {"neighbours", "density",    "predictor",   "free surface", "PPE assembly",
+                                  "PPE solve",  "corrector",  "corrections", "output"};
+    return names[static_cast<int>(stage)];
+}
+
+void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidual,
+                     std::size_t particles, std::size_t surfaceParticles)
+{
+    ++steps_;
+    ppeIterations_ += ppeIterations;
+    particleSteps_ += static_cast<double>(particles);
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - lastPrint_).count() < progressInterval_ && time < endTime_)
+    {
+        return;
+    }
+    lastPrint_ = now;
+    const double done = (time - startTime_) / (endTime_ - startTime_);
+    const double elapsed = wallSeconds();
+    const double eta = done > 0 ? elapsed * (1 - done) / done : 0.0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "Time = %-10.6g dt = %-9.3e step %-7ld PPE %4d it, res %8.2e  surface %6zu  %5.1f%%  ETA %.0f s",
+                  time, dt, steps_, ppeIterations, ppeResidual, surfaceParticles, 100 * done, eta);
+    out_ << line << std::endl;
+}
+
+void RunReport::summary(std::size_t particles) const
+{
+    const double wall = wallSeconds();
+    char line[256];
+    out_ << "\nRun summary\n";
+    std::snprintf(line, sizeof line, "    particles            = %zu\n    steps                = %ld\n", particles, steps_);
+    out_ << line;
+    std::snprintf(line, sizeof line, "    wall time            = %.3f s (%.3f ms per step)\n", wall,
+                  steps_ ? 1e3 * wall / steps_ : 0.0);
+    out_ << line;
+    std::snprintf(line, sizeof line, "    mean PPE iterations  = %.1f\n", meanPpeIterations());
+    out_ << line;
+    std::snprintf(line, sizeof line, "particle-steps/s = %.3e\n", wall > 0 ? particleSteps_ / wall : 0.0);
+    out_ << line;
+    out_ << "\n    stage                 seconds    share\n";
+    double total = 0;
+    for (double s : seconds_)
+    {
+        total += s;
+    }
+    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+    {
+        std::snprintf(line, sizeof line, "    %-18s %10.3f   %5.1f%%\n", stageName(static_cast<Stage>(s)),
+                      seconds_[s], total > 0 ? 100 * seconds_[s] / total : 0.0);
+        out_ << line;
+    }
+    out_ << std::flush;
+}
+
+} // namespace ISPH

@@ -1,0 +1,33 @@
+#pragma once
+// The time step of eq. 11, read from system/controlDict:
+//   adjustTimeStep yes; maxCo 0.1; viscousNumber 0.1; maxDeltaT 1e-3;
+// dt <= min(maxCo L0 / U_max, viscousNumber L0^2 / nu_max, maxDeltaT). The movement limit is
+// taken with the body force included, U dt + |g| dt^2 / 2 <= maxCo L0, so that a fluid
+// starting at rest (U_max = 0) still gets a bounded first step. Without adjustTimeStep the
+// step is controlDict's deltaT.
+
+#include "ISPH/dictionary/Dictionary.hpp"
+
+namespace ISPH
+{
+
+class TimeStepControl
+{
+public:
+    TimeStepControl(const Dictionary& controlDict, scalar deltaT);
+
+    /// The step for the largest particle speed uMax, largest kinematic viscosity nuMax,
+    /// body force magnitude gMag and particle spacing dp.
+    scalar deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp) const;
+
+    bool adjustable() const { return adjust_; }
+
+private:
+    bool adjust_;
+    scalar fixed_;
+    scalar maxCo_;
+    scalar viscousNumber_;
+    scalar maxDeltaT_;
+};
+
+} // namespace ISPH

@@ -1,0 +1,324 @@
+// The pressure Poisson solvers on model problems with known solutions: the 5-point Laplacian
+// with Dirichlet boundary (symmetric positive definite) and a convection-diffusion matrix with
+// Dirichlet identity rows (non-symmetric, diagonally dominant).
+
+#include "ISPH/core/Error.hpp"
+#include "ISPH/pressure/BiCGSTABSolver.hpp"
+#include "ISPH/pressure/CGSolver.hpp"
+#include "ISPH/pressure/SORSolver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace ISPH;
+using SparseMatrix = PoissonSolver::SparseMatrix;
+
+namespace
+{
+
+/// -Laplacian * h^2 on the n x n interior nodes of a grid, Dirichlet (zero) boundary
+/// eliminated: 4 on the diagonal, -1 for each interior neighbour. Symmetric positive definite.
+SparseMatrix laplacian(int n, scalar scale = 1)
+{
+    std::vector<Eigen::Triplet<scalar>> entries;
+    auto index = [n](int i, int j) { return i * n + j; };
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            entries.emplace_back(index(i, j), index(i, j), 4 * scale);
+            for (auto [di, dj] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}})
+            {
+                if (i + di >= 0 && i + di < n && j + dj >= 0 && j + dj < n)
+                {
+                    entries.emplace_back(index(i, j), index(i + di, j + dj), -scale);
+                }
+            }
+        }
+    }
+    SparseMatrix A(n * n, n * n);
+    A.setFromTriplets(entries.begin(), entries.end());
+    return A;
+}
+
+/// Condition number of laplacian(n): (1 + cos(pi/(n+1))) / (1 - cos(pi/(n+1))).
+scalar laplacianCondition(int n)
+{
+    const scalar c = std::cos(pi / (n + 1));
+    return (1 + c) / (1 - c);
+}
+
+/// On an (n+2) x (n+2) grid: identity rows for the boundary nodes (Dirichlet particles) and,
+/// for interior nodes, diffusion plus upwinded convection in x: diagonal 4 + c, west
+/// -(1 + c), east, south and north -1. Non-symmetric; the diagonal is the sum of the
+/// off-diagonal magnitudes, as in the SPH pressure matrix.
+SparseMatrix convectionDiffusion(int n, scalar c)
+{
+    const int m = n + 2;
+    std::vector<Eigen::Triplet<scalar>> entries;
+    auto index = [m](int i, int j) { return i * m + j; };
+    for (int i = 0; i < m; ++i)
+    {
+        for (int j = 0; j < m; ++j)
+        {
+            const int row = index(i, j);
+            if (i == 0 || j == 0 || i == m - 1 || j == m - 1)
+            {
+                entries.emplace_back(row, row, 1.0);
+                continue;
+            }
+            entries.emplace_back(row, row, 4 + c);
+            entries.emplace_back(row, index(i, j - 1), -(1 + c));
+            entries.emplace_back(row, index(i, j + 1), -1.0);
+            entries.emplace_back(row, index(i - 1, j), -1.0);
+            entries.emplace_back(row, index(i + 1, j), -1.0);
+        }
+    }
+    SparseMatrix A(m * m, m * m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    return A;
+}
+
+/// A smooth pressure-like field with an offset, as the known solution.
+Eigen::VectorXd knownSolution(Eigen::Index size)
+{
+    Eigen::VectorXd x(size);
+    for (Eigen::Index k = 0; k < size; ++k)
+    {
+        x[k] = 1000 + 50 * std::sin(0.1 * k) + 0.01 * k;
+    }
+    return x;
+}
+
+scalar maxError(const Eigen::VectorXd& x, const Eigen::VectorXd& exact)
+{
+    return (x - exact).lpNorm<Eigen::Infinity>();
+}
+
+/// A solver configuration and the error bound its tolerance implies.
+struct SolverCase
+{
+    std::string name;
+    std::function<std::unique_ptr<PoissonSolver>()> make;
+};
+
+std::ostream& operator<<(std::ostream& out, const SolverCase& c)
+{
+    return out << c.name;
+}
+
+const scalar tolerance = 1e-10;
+const int maxIter = 5000;
+
+/// For SOR: tolerance is an absolute bound on max |dx|; for the Krylov solvers a bound on
+/// the relative residual |b - A x| / |b|.
+bool isSOR(const PoissonSolver& solver)
+{
+    return solver.type() == "SOR";
+}
+
+/// The error bound the stopping rule implies. Krylov: |x - x*| / |x*| <= cond(A) |r| / |b|.
+/// SOR: the error decays by the spectral radius rho a sweep, so error ~ rho / (1 - rho)
+/// max|dx|: rho = omega - 1 = 0.9 for omega = 1.9 (above the optimal omega), 9 tolerance;
+/// rho = cos^2(pi / 21) = 0.978 for Gauss-Seidel (omega = 1) on laplacian(20), 44 tolerance.
+/// 100 tolerance leaves room for the non-normal iteration matrix's transient growth.
+void expectSolution(const PoissonSolver& solver, const SparseMatrix& A, const Eigen::VectorXd& b,
+                    const Eigen::VectorXd& x, const Eigen::VectorXd& exact, scalar condition,
+                    const PoissonSolver::SolveResult& result)
+{
+    EXPECT_TRUE(result.converged);
+    EXPECT_GT(result.iterations, 0);
+    EXPECT_LE(result.iterations, solver.maxIter());
+    EXPECT_LE(result.residual, solver.tolerance());
+    if (isSOR(solver))
+    {
+        EXPECT_LE(maxError(x, exact), 100 * solver.tolerance());
+    }
+    else
+    {
+        EXPECT_LE((b - A * x).norm() / b.norm(), 2 * solver.tolerance());
+        EXPECT_LE((x - exact).norm() / exact.norm(), condition * solver.tolerance());
+    }
+}
+
+class PoissonSolvers : public ::testing::TestWithParam<SolverCase>
+{
+protected:
+    std::unique_ptr<PoissonSolver> solver = GetParam().make();
+};
+
+TEST_P(PoissonSolvers, laplacianReachesKnownSolution)
+{
+    const int n = 20;
+    const SparseMatrix A = laplacian(n);
+    const Eigen::VectorXd exact = knownSolution(A.rows());
+    const Eigen::VectorXd b = A * exact;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const auto result = solver->solve(A, b, x, true);
+    expectSolution(*solver, A, b, x, exact, laplacianCondition(n), result);
+}
+
+TEST_P(PoissonSolvers, warmStartFromExactSolutionTakesAtMostOneIteration)
+{
+    const SparseMatrix A = laplacian(15);
+    const Eigen::VectorXd exact = knownSolution(A.rows());
+    const Eigen::VectorXd b = A * exact;
+    Eigen::VectorXd x = exact;
+    const auto result = solver->solve(A, b, x, true);
+    EXPECT_TRUE(result.converged);
+    EXPECT_LE(result.iterations, 1);
+    EXPECT_LE(maxError(x, exact), 1e-9 * exact.lpNorm<Eigen::Infinity>());
+}
+
+TEST_P(PoissonSolvers, repeatedSolvesWithChangingValuesAndSize)
+{
+    // Same pattern with new values (preconditioner refactorised), then a new size (pattern
+    // analysed again), then the first system again.
+    for (auto [n, scale] : {std::pair{12, 1.0}, {12, 3.5}, {17, 1.0}, {12, 1.0}})
+    {
+        const SparseMatrix A = laplacian(n, scale);
+        const Eigen::VectorXd exact = knownSolution(A.rows());
+        const Eigen::VectorXd b = A * exact;
+        Eigen::VectorXd x; // wrong size: starts from zero
+        const auto result = solver->solve(A, b, x, true);
+        ASSERT_EQ(x.size(), A.rows());
+        expectSolution(*solver, A, b, x, exact, laplacianCondition(n), result);
+    }
+}
+
+TEST_P(PoissonSolvers, wrongRightHandSideSizeIsFatal)
+{
+    const SparseMatrix A = laplacian(5);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows() + 1), x;
+    EXPECT_THROW(solver->solve(A, b, x, true), FatalError);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Poisson, PoissonSolvers,
+    ::testing::Values(
+        SolverCase{"SOR", [] { return std::make_unique<SORSolver>(tolerance, maxIter, 1.9); }},
+        SolverCase{"GaussSeidel",
+                   [] { return std::make_unique<SORSolver>(tolerance, maxIter, 1.0); }},
+        SolverCase{"CGnone", [] { return std::make_unique<CGSolver>(tolerance, maxIter, "none"); }},
+        SolverCase{"CGJacobi",
+                   [] { return std::make_unique<CGSolver>(tolerance, maxIter, "Jacobi"); }},
+        SolverCase{
+            "CGincompleteCholesky",
+            [] { return std::make_unique<CGSolver>(tolerance, maxIter, "incompleteCholesky"); }},
+        SolverCase{"BiCGSTABnone",
+                   [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "none"); }},
+        SolverCase{"BiCGSTABJacobi",
+                   [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "Jacobi"); }},
+        SolverCase{"BiCGSTABILUT",
+                   [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "ILUT"); }}),
+    [](const ::testing::TestParamInfo<SolverCase>& info) { return info.param.name; });
+
+TEST(PoissonSOR, stopsAtFirstSweepWithMaxChangeBelowTolerance)
+{
+    const SparseMatrix A = laplacian(10);
+    const Eigen::VectorXd b = A * knownSolution(A.rows());
+    const scalar tol = 1e-6; // the paper's value, in pressure units
+
+    SORSolver solver(tol, 1000, 1.9);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const auto result = solver.solve(A, b, x, true);
+    ASSERT_TRUE(result.converged);
+    ASSERT_GT(result.iterations, 1);
+    EXPECT_LE(result.residual, tol);
+
+    // One sweep fewer: not converged, and the reported residual is the max change of the last
+    // sweep (to the round-off of differencing values of order 1000).
+    SORSolver shorter(tol, result.iterations - 1, 1.9);
+    Eigen::VectorXd previous = Eigen::VectorXd::Zero(A.rows());
+    const auto stopped = shorter.solve(A, b, previous, true);
+    EXPECT_FALSE(stopped.converged);
+    EXPECT_EQ(stopped.iterations, result.iterations - 1);
+    EXPECT_GT(stopped.residual, tol);
+    EXPECT_NEAR(result.residual, maxError(x, previous), 1e-12 * x.lpNorm<Eigen::Infinity>());
+}
+
+TEST(PoissonSOR, relaxationFactorOutsideZeroTwoIsFatal)
+{
+    for (scalar omega : {0.0, 2.0, 2.5, -1.0})
+    {
+        try
+        {
+            SORSolver(1e-8, 100, omega);
+            ADD_FAILURE() << "no error for relaxationFactor " << omega;
+        }
+        catch (const FatalError& error)
+        {
+            EXPECT_NE(std::string(error.what()).find("relaxationFactor"), std::string::npos)
+                << error.what();
+        }
+    }
+}
+
+TEST(PoissonSolverControls, nonPositiveToleranceOrMaxIterIsFatal)
+{
+    EXPECT_THROW(SORSolver(0, 100, 1.5), FatalError);
+    EXPECT_THROW(CGSolver(1e-8, 0, "Jacobi"), FatalError);
+    EXPECT_THROW(BiCGSTABSolver(-1e-8, 100, "Jacobi"), FatalError);
+}
+
+TEST(PoissonBiCGSTAB, nonSymmetricDiagonallyDominantMatrix)
+{
+    const int n = 20;
+    const SparseMatrix A = convectionDiffusion(n, 2.0);
+    const Eigen::VectorXd exact = knownSolution(A.rows());
+    const Eigen::VectorXd b = A * exact;
+    for (const word& preconditioner : BiCGSTABSolver::preconditioners())
+    {
+        BiCGSTABSolver solver(tolerance, maxIter, preconditioner);
+        EXPECT_EQ(solver.preconditioner(), preconditioner);
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+        const auto result = solver.solve(A, b, x, false);
+        EXPECT_TRUE(result.converged) << preconditioner;
+        EXPECT_LE((b - A * x).norm() / b.norm(), 2 * tolerance) << preconditioner;
+        // The matrix is better conditioned than the Laplacian of the same size.
+        EXPECT_LE((x - exact).norm() / exact.norm(), laplacianCondition(n) * tolerance)
+            << preconditioner;
+    }
+}
+
+TEST(PoissonCG, refusesNonSymmetricMatrixNamingBiCGSTAB)
+{
+    const SparseMatrix A = convectionDiffusion(5, 2.0);
+    const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
+    Eigen::VectorXd x;
+    CGSolver solver(tolerance, maxIter, "Jacobi");
+    try
+    {
+        solver.solve(A, b, x, false);
+        ADD_FAILURE() << "CG accepted a non-symmetric matrix";
+    }
+    catch (const FatalError& error)
+    {
+        EXPECT_NE(std::string(error.what()).find("BiCGSTAB"), std::string::npos) << error.what();
+    }
+}
+
+TEST(PoissonKrylov, unknownPreconditionerIsFatal)
+{
+    EXPECT_THROW(CGSolver(1e-8, 100, "ILUT"), FatalError);
+    EXPECT_THROW(BiCGSTABSolver(1e-8, 100, "incompleteCholesky"), FatalError);
+}
+
+TEST(PoissonKrylov, maxIterReachedIsReportedNotConverged)
+{
+    const SparseMatrix A = laplacian(20);
+    const Eigen::VectorXd b = A * knownSolution(A.rows());
+    CGSolver solver(1e-12, 3, "none");
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const auto result = solver.solve(A, b, x, true);
+    EXPECT_FALSE(result.converged);
+    EXPECT_EQ(result.iterations, 3);
+    EXPECT_GT(result.residual, 1e-12);
+}
+
+} // namespace
