@@ -19,5 +19,7 @@ if(ISPH_VERIFICATION_TESTS)
         ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         ISPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
     add_dependencies(verificationTests blockParticles)
-    gtest_discover_tests(verificationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification TIMEOUT 900)
+    # One thread per solver run: ctest runs two tests at a time on the 2-core machines.
+    gtest_discover_tests(verificationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification TIMEOUT 900
+                         ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()

@@ -9,8 +9,8 @@
 namespace ISPH
 {
 
-FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0, scalar dp)
-    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0), contactDistance_(1.5 * dp)
+FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
+    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0)
 {
     if (!(gamma_ > 0 && gamma_ < 1))
     {
@@ -37,9 +37,9 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
             continue;
         }
         ++flagged;
-        // From the fluid alone; at a contact line (a wall particle closer than 1.5 dp) the
-        // surface meets the wall at a right angle: the component along the wall's normal is
-        // removed (wall particles above the water line would otherwise tilt it).
+        // From the fluid and, where a wall cuts the support, the fluid reflected through the
+        // wall surface of the nearest boundary particle (the wall particles themselves stand
+        // above the water line too and would tilt the normal at a contact line).
         scalar gx = 0;
         scalar gz = 0;
         int wall = -1;
@@ -52,7 +52,7 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
                 gx += c * list.dx[k];
                 gz += c * list.dz[k];
             }
-            else if (list.r[k] < contactDistance_ && (wall < 0 || list.r[k] < list.r[wall]))
+            else if (wall < 0 || list.r[k] < list.r[wall])
             {
                 wall = k;
             }
@@ -60,9 +60,32 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
         if (wall >= 0)
         {
             const int b = list.neighbour[wall];
-            const scalar along = gx * particles.wallNormalX[b] + gz * particles.wallNormalZ[b];
-            gx -= along * particles.wallNormalX[b];
-            gz -= along * particles.wallNormalZ[b];
+            const scalar nx = particles.wallNormalX[b];
+            const scalar nz = particles.wallNormalZ[b];
+            // Distance of i in front of the wall surface; that of j is di - r_ij . n.
+            const scalar di = list.dx[wall] * nx + list.dz[wall] * nz - particles.wallDistance[b];
+            const scalar support = list.kernel().supportRadius();
+            auto reflect = [&](scalar rx, scalar rz) { // r_ij of a fluid particle j (0 for i)
+                const scalar dj = di - (rx * nx + rz * nz);
+                const scalar ex = rx + 2 * dj * nx; // r_i - r_j'' with r_j'' = r_j - 2 dj n
+                const scalar ez = rz + 2 * dj * nz;
+                const scalar d = std::sqrt(ex * ex + ez * ez);
+                if (dj > 0 && d < support && d > 0)
+                {
+                    scalar W, dWdr;
+                    list.kernel().evaluate(d, W, dWdr);
+                    gx += dWdr * ex / d;
+                    gz += dWdr * ez / d;
+                }
+            };
+            reflect(0, 0);
+            for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+            {
+                if (particles.kind[list.neighbour[k]] == ParticleKind::fluid)
+                {
+                    reflect(list.dx[k], list.dz[k]);
+                }
+            }
         }
         const scalar length = std::sqrt(gx * gx + gz * gz);
         if (length > 0)

@@ -20,10 +20,10 @@ class FreeSurface
 public:
     /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)) from the freeSurface
     /// sub-dictionary of system/isphSolution.
-    FreeSurface(const Dictionary& dict, scalar sigma0, scalar dp);
+    FreeSurface(const Dictionary& dict, scalar sigma0);
 
     /// Flags the particles and gives the flagged ones their outward normal
-    /// n = -grad sigma / |grad sigma| (at a wall, perpendicular to the wall's normal); returns
+    /// n = -grad sigma / |grad sigma| (fluid reflected through a wall completes it there); returns
     /// the number flagged.
     std::size_t detect(const NeighbourList& list, const ParticleSet& particles,
                        const std::vector<scalar>& sigma, std::vector<std::uint8_t>& flag,
@@ -41,7 +41,6 @@ public:
 private:
     scalar gamma_;
     scalar sigma0_;
-    scalar contactDistance_;
 };
 
 } // namespace ISPH

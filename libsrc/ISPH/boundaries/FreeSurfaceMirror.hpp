@@ -28,7 +28,7 @@ template <class Visit>
 void forEachMirror(const NeighbourList& list, const ParticleSet& particles, const FlowFields& fields,
                    std::size_t i, Visit visit)
 {
-    if (particles.kind[i] != ParticleKind::fluid)
+    if (particles.kind[i] != ParticleKind::fluid || !fields.mirrorParticles)
     {
         return;
     }

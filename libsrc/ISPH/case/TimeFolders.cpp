@@ -22,7 +22,9 @@ std::vector<TimeFolder> listTimeFolders(const std::string& caseDir, const std::s
         const std::string name = item.path().filename().string();
         char* end = nullptr;
         const scalar value = std::strtod(name.c_str(), &end);
-        if (name.empty() || end != name.c_str() + name.size())
+        // Decimal numbers only: strtod also reads "nan", "inf" and hexadecimal.
+        if (name.empty() || end != name.c_str() + name.size() ||
+            name.find_first_not_of("0123456789.eE+-") != std::string::npos)
         {
             continue;
         }

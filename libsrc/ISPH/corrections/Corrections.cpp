@@ -103,7 +103,7 @@ void CollisionCorrection::apply(const NeighbourList& list, ParticleSet& particle
 }
 
 ParticleShifting::ParticleShifting(const Dictionary& dict, scalar h, scalar dp, scalar W_dp)
-    : coefficient_(dict.getOrDefault<scalar>("coefficient", 2.0)),
+    : coefficient_(dict.getOrDefault<scalar>("coefficient", 4.0)),
       maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1)), h_(h), dp_(dp), Wdp_(W_dp)
 {
     if (!(coefficient_ >= 0))

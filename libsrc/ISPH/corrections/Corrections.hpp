@@ -4,7 +4,7 @@
 // system/isphSolution:
 //   XSPH      { coefficient 0.05; }                  // Monaghan (2005)
 //   collision { restitution 0.5; distance 0.75; }    // eqs. 13-14, Kruisbrink et al. (2018)
-//   shifting  { coefficient 2; maxShift 0.1; }       // Lind et al. (2012), beyond the paper
+//   shifting  { coefficient 4; maxShift 0.1; }       // Lind et al. (2012), beyond the paper
 
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"

@@ -15,7 +15,7 @@ namespace
 {
 
 /// Ray-casting point-in-polygon test (points on an edge count as inside for half the edges,
-/// which is irrelevant for lattice points at cell centres).
+/// decided by round-off; fillRegions drops them with onBoundary).
 bool insidePolygon(const std::vector<vector>& polygon, vector p)
 {
     bool inside = false;
@@ -29,6 +29,25 @@ bool insidePolygon(const std::vector<vector>& polygon, vector p)
         }
     }
     return inside;
+}
+
+/// True when p lies within `tolerance` of an edge of the polygon: a lattice point on the
+/// boundary (the last point of a shifted staggered row, a point on a slanted edge), whose
+/// cell is half outside.
+bool onBoundary(const std::vector<vector>& polygon, vector p, scalar tolerance)
+{
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    {
+        const vector a = polygon[j];
+        const vector edge = polygon[i] - a;
+        const scalar length2 = magSqr(edge);
+        const scalar t = length2 > 0 ? std::clamp(dot(p - a, edge) / length2, 0.0, 1.0) : 0.0;
+        if (mag(p - (a + edge * t)) < tolerance)
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 std::string show(vector v)
@@ -206,7 +225,7 @@ void BlockParticles::fillRegions(ParticleSet& particles, std::vector<int>& regio
             {
                 const vector p{region.min.x + (i + 0.5) * dp_ + shift,
                                region.min.z + (k + 0.5) * dp_};
-                if (!insidePolygon(region.polygon, p))
+                if (!insidePolygon(region.polygon, p) || onBoundary(region.polygon, p, 1e-6 * dp_))
                 {
                     continue;
                 }
@@ -282,7 +301,7 @@ void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf
 void BlockParticles::removeWallOverlaps(ParticleSet& particles, const std::vector<int>& regionOf) const
 {
     // A fluid particle overlaps a wall when it lies closer than dp/2 in front of the wall
-    // surface or inside the wall's rows, within the wall's extent.
+    // surface or inside the wall's rows, within the wall's extent (corner fill included).
     std::vector<std::size_t> keep;
     keep.reserve(particles.size());
     const scalar tolerance = 1e-6 * dp_;
@@ -299,7 +318,11 @@ void BlockParticles::removeWallOverlaps(ParticleSet& particles, const std::vecto
                 const scalar s = dot(p - wall.start, along / length);
                 const scalar d = dot(p - wall.start, wall.normal);
                 const scalar thickness = (1 + wall.dummyRows) * dp_;
-                if (s > -tolerance && s < length + tolerance && d < 0.5 * dp_ - tolerance && d > -thickness)
+                // A tank side's rows run on into the corner fill beyond an extended end.
+                const scalar sMin = wall.extendStart ? -thickness : 0;
+                const scalar sMax = length + (wall.extendEnd ? thickness : 0);
+                if (s > sMin - tolerance && s < sMax + tolerance && d < 0.5 * dp_ - tolerance &&
+                    d > -thickness)
                 {
                     if (!priority_)
                     {

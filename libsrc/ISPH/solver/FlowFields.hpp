@@ -14,6 +14,7 @@ struct FlowFields
 {
     std::vector<scalar> sigma;              // particle number density sum_j W_ij (section 2)
     std::vector<std::uint8_t> freeSurface;  // 1 where eq. 15 flags the particle
+    bool mirrorParticles = false;           // complete the support at the free surface (eqs. 16-19)
     std::vector<scalar> surfaceNormalX;     // outward unit normal of free-surface particles
     std::vector<scalar> surfaceNormalZ;
     std::vector<scalar> curvature;          // eq. 18's curvature factor of free-surface particles

@@ -1,6 +1,7 @@
 #include "ISPH/solver/IsphSolver.hpp"
 
 #include "ISPH/boundaries/BoundaryPressure.hpp"
+#include "ISPH/boundaries/WallPenetration.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
@@ -57,7 +58,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     ppe_ = std::make_unique<PressurePoissonEquation>(solution.subDict("pressure"));
     if (solution.isDict("freeSurface"))
     {
-        freeSurface_.emplace(solution.subDict("freeSurface"), sigma0_, domain_.dp);
+        freeSurface_.emplace(solution.subDict("freeSurface"), sigma0_);
+        fields_.mirrorParticles = solution.subDict("freeSurface").getOrDefault<bool>("mirrorParticles", true);
     }
     const Dictionary& incompressibility = solution.subDictOrEmpty("incompressibility");
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
@@ -82,6 +84,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         shifting_.emplace(corrections.subDict("shifting"), kernel_->h(), domain_.dp, Wdp);
     }
     reorderInterval_ = solution.getOrDefault<int>("reorderInterval", 20);
+    wallDistance_ = solution.getOrDefault<scalar>("minWallDistance", 0.25);
+    if (!(wallDistance_ >= 0 && wallDistance_ < 0.5))
+    {
+        solution.error("minWallDistance", "the closest approach to a wall surface (in dp) must lie in [0, 0.5)");
+    }
     maxFailedSolves_ = solution.getOrDefault<int>("maxFailedSolves", 5);
 
     for (std::size_t p = 0; p < phases_.size(); ++p)
@@ -359,6 +366,10 @@ void IsphSolver::step(scalar dt)
         shifting_->apply(*neighbours_, particles_, fields_, dt);
         wrapPeriodic();
     }
+    {
+        auto timer = report_.time(Stage::corrections);
+        keepOffWalls(*neighbours_, particles_, wallDistance_ * domain_.dp);
+    }
     time_ += dt;
     ++stepIndex_;
     checkState();
@@ -422,6 +433,13 @@ void IsphSolver::run()
     while (time_ < endTime - eps)
     {
         scalar dt = std::min(nextDeltaT(), endTime - time_);
+        if (dt < 1e-6 * control.deltaT && time_ < endTime - 1e-6 * control.deltaT)
+        {
+            throw FatalError("the run blew up at time " + std::to_string(time_) +
+                             ": the time step collapsed to " + std::to_string(dt) +
+                             " s (the particle speed diverged); the time folders written so far "
+                             "are intact");
+        }
         if (control.writeControl == "adjustableRunTime")
         {
             // Reach the next write time in whole steps no larger than dt.

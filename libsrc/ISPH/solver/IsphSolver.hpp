@@ -82,6 +82,7 @@ private:
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;
     int reorderInterval_ = 20;
+    scalar wallDistance_ = 0.25;
     int maxFailedSolves_ = 5;
     int failedSolves_ = 0;
     scalar time_ = 0;

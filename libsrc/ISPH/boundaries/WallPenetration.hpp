@@ -1,0 +1,19 @@
+#pragma once
+// The repulsion of the artificial (dummy) rows (paper section 3.3), as a kinematic
+// condition: a fluid particle that comes closer to a wall surface than minDistance (or
+// crosses it) is put back at that distance and loses its velocity into the wall. The
+// pressure's Neumann condition keeps particles off the walls in the mean; this stops the
+// odd particle that a violent impact drives through the wall rows.
+
+#include "ISPH/neighbours/NeighbourList.hpp"
+#include "ISPH/particles/ParticleSet.hpp"
+
+namespace ISPH
+{
+
+/// Applies the condition to every fluid particle, using the boundary neighbours of the list
+/// (built at nearby positions) with the current positions. Returns the number of particles
+/// moved.
+std::size_t keepOffWalls(const NeighbourList& list, ParticleSet& particles, scalar minDistance);
+
+} // namespace ISPH

@@ -1,0 +1,77 @@
+#pragma once
+// A copy of a tutorial in a scratch directory, with dictionary entries changed, on which the
+// tests run the applications (as a user would: blockParticles, then ispHMudFoam).
+
+#include "ISPH/case/TimeFolders.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace ISPH::testing
+{
+
+class TutorialCase
+{
+public:
+    /// Copies tutorials/<tutorial> (its system/ and constant/ only).
+    explicit TutorialCase(const std::string& tutorial)
+    {
+        namespace fs = std::filesystem;
+        static int counter = 0;
+        const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial;
+        dir_ = fs::temp_directory_path() /
+               ("isph_" + fs::path(tutorial).filename().string() + "_" + std::to_string(::getpid()) +
+                "_" + std::to_string(counter++));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        for (const char* sub : {"system", "constant"})
+        {
+            fs::copy(source / sub, dir_ / sub, fs::copy_options::recursive);
+        }
+        std::filesystem::remove(dir_ / "constant" / "domain");
+    }
+    ~TutorialCase() { std::filesystem::remove_all(dir_); }
+    TutorialCase(const TutorialCase&) = delete;
+    TutorialCase& operator=(const TutorialCase&) = delete;
+
+    std::string path() const { return dir_.string(); }
+    std::string path(const std::string& relative) const { return (dir_ / relative).string(); }
+
+    /// Replaces the value of every `keyword value;` entry of the file (first match per line).
+    void set(const std::string& file, const std::string& keyword, const std::string& value)
+    {
+        std::ifstream in(dir_ / file);
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::regex entry("(^|\\n)(\\s*" + keyword + "\\s+)[^;\\n]*;");
+        const std::string replaced = std::regex_replace(text.str(), entry, "$01$02" + value + ";");
+        std::ofstream(dir_ / file) << replaced;
+    }
+
+    /// Runs an application of the suite on the case; returns its exit status.
+    int run(const std::string& application) const
+    {
+        const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/" + application + " -case " +
+                                    path() + " > " + path("log." + application) + " 2>&1";
+        return WEXITSTATUS(std::system(command.c_str()));
+    }
+
+    std::string log(const std::string& application) const
+    {
+        std::ifstream in(dir_ / ("log." + application));
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    std::vector<TimeFolder> times() const { return listTimeFolders(path(), "particles.vtp"); }
+
+private:
+    std::filesystem::path dir_;
+};
+
+} // namespace ISPH::testing

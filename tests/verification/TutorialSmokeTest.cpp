@@ -1,0 +1,233 @@
+// blockParticles on copies of the tutorials: what it writes (0/particles.vtp, constant/domain,
+// particles.pvd), how it reports a typo in its dictionary, and its command line.
+
+#include "ISPH/case/Domain.hpp"
+#include "ISPH/core/Error.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/io/ParticleIO.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace ISPH;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+/// A fresh directory under the system temporary directory, removed with the object.
+class ScratchDirectory
+{
+public:
+    explicit ScratchDirectory(const std::string& name)
+    {
+        static int counter = 0;
+        path_ = fs::temp_directory_path() /
+                ("isphTutorialSmoke_" + name + "_" + std::to_string(::getpid()) + "_" +
+                 std::to_string(counter++));
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~ScratchDirectory()
+    {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    ScratchDirectory(const ScratchDirectory&) = delete;
+    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+bool isTimeName(const std::string& name)
+{
+    return !name.empty() && name.find_first_not_of("0123456789.eE+-") == std::string::npos;
+}
+
+/// Copies tutorials/<tutorial> into `dir/case`, leaving out what a run there left behind
+/// (time folders, logs, particles.pvd, constant/domain). Returns the case directory.
+fs::path copyTutorial(const std::string& tutorial, const ScratchDirectory& dir)
+{
+    const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial;
+    const fs::path target = dir.path() / "case";
+    fs::create_directories(target);
+    for (const auto& item : fs::directory_iterator(source))
+    {
+        const std::string name = item.path().filename().string();
+        if ((item.is_directory() && isTimeName(name)) || name.rfind("log.", 0) == 0 ||
+            name == "particles.pvd" || name.rfind("processor", 0) == 0)
+        {
+            continue;
+        }
+        fs::copy(item.path(), target / name, fs::copy_options::recursive);
+    }
+    fs::remove(target / "constant" / "domain");
+    return target;
+}
+
+std::string readText(const fs::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+struct RunResult
+{
+    int exitCode;
+    std::string output; // stdout and stderr together
+};
+
+/// Runs blockParticles with `arguments`, its output captured to dir/log.blockParticles.
+RunResult runBlockParticles(const std::string& arguments, const ScratchDirectory& dir)
+{
+    const fs::path log = dir.path() / "log.blockParticles";
+    const std::string command = "'" + std::string(ISPH_BINARY_DIR) + "/bin/blockParticles' " +
+                                arguments + " > '" + log.string() + "' 2>&1";
+    const int status = std::system(command.c_str());
+    const int exitCode = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return {exitCode, readText(log)};
+}
+
+std::size_t countOf(const ParticleSet& p, ParticleKind kind, int phase = -1)
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        n += p.kind[i] == kind && (phase < 0 || p.phase[i] == phase);
+    }
+    return n;
+}
+
+} // namespace
+
+// waveOverMud: 1000 x 30 fluid particles at dp 0.01 (20000 water = phase 0, 10000 mud =
+// phase 1), the flume's wall and dummy rows (exact counts of an open-top tank of 1000 x 50
+// cells with two dummy rows), all boundary particles outside the fluid box, and the
+// hydrostatic pressure of the bottom mud row, 1000 g 0.2 + 1300 g (0.1 - 0.005), to 1e-9
+// relative.
+TEST(TutorialSmoke, WaveOverMud)
+{
+    ScratchDirectory dir("waveOverMud");
+    const fs::path caseDir = copyTutorial("waveMud/waveOverMud", dir);
+    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+
+    scalar time = -1;
+    const ParticleSet p = readParticles((caseDir / "0" / "particles.vtp").string(), &time);
+    EXPECT_EQ(time, 0);
+    EXPECT_EQ(countOf(p, ParticleKind::fluid), 30000u);
+    EXPECT_EQ(countOf(p, ParticleKind::fluid, 0), 20000u);
+    EXPECT_EQ(countOf(p, ParticleKind::fluid, 1), 10000u);
+    // Bottom 1000 + 2 corners wide, sides 50 high; rows = 3.
+    EXPECT_EQ(countOf(p, ParticleKind::wall), 1002u + 2u * 50u);
+    EXPECT_EQ(countOf(p, ParticleKind::dummy), (1000u + 6u) * 3u - 1002u + 2u * 50u * 2u);
+
+    const scalar g = 9.81;
+    const scalar bottom = 1000 * g * 0.2 + 1300 * g * (0.1 - 0.005);
+    std::size_t bottomRow = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.kind[i] != ParticleKind::fluid)
+        {
+            EXPECT_TRUE(p.x[i] < 0 || p.x[i] > 10 || p.z[i] < 0 || p.z[i] > 0.3)
+                << kindName(p.kind[i]) << " particle inside the fluid at (" << p.x[i] << " "
+                << p.z[i] << ")";
+            continue;
+        }
+        EXPECT_TRUE(p.x[i] > 0 && p.x[i] < 10 && p.z[i] > 0 && p.z[i] < 0.3);
+        EXPECT_EQ(p.phase[i], p.z[i] < 0.1 ? 1 : 0) << "z " << p.z[i];
+        if (p.z[i] < 0.01)
+        {
+            ++bottomRow;
+            EXPECT_NEAR(p.p[i], bottom, 1e-9 * bottom) << "x " << p.x[i];
+        }
+    }
+    EXPECT_EQ(bottomRow, 1000u);
+    const Domain domain =
+        Domain::read(Dictionary::readFile((caseDir / "constant" / "domain").string()));
+    EXPECT_EQ(domain.min, (vector{-0.1, -0.1}));
+    EXPECT_EQ(domain.max, (vector{10.1, 0.8}));
+}
+
+// hydrostaticTank: 40 x 20 = 800 fluid particles; constant/domain reads back with dp 0.01
+// and holds every particle; particles.pvd lists 0/particles.vtp; the log ends with End.
+TEST(TutorialSmoke, HydrostaticTank)
+{
+    ScratchDirectory dir("hydrostaticTank");
+    const fs::path caseDir = copyTutorial("verification/hydrostaticTank", dir);
+    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("\nEnd\n"), std::string::npos) << run.output;
+
+    const ParticleSet p = readParticles((caseDir / "0" / "particles.vtp").string());
+    EXPECT_EQ(countOf(p, ParticleKind::fluid), 800u);
+    EXPECT_GT(countOf(p, ParticleKind::wall), 0u);
+    EXPECT_GT(countOf(p, ParticleKind::dummy), 0u);
+
+    ASSERT_TRUE(fs::exists(caseDir / "constant" / "domain"));
+    const Domain domain =
+        Domain::read(Dictionary::readFile((caseDir / "constant" / "domain").string()));
+    EXPECT_EQ(domain.dp, 0.01);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        EXPECT_TRUE(domain.contains(p.x[i], p.z[i])) << "(" << p.x[i] << " " << p.z[i] << ")";
+    }
+
+    const std::string pvd = readText(caseDir / "particles.pvd");
+    EXPECT_NE(pvd.find("file=\"0/particles.vtp\""), std::string::npos) << pvd;
+}
+
+// `dp ten;` in blockParticlesDict: exit code non-zero, the message names
+// system/blockParticlesDict:<line of dp> and keyword 'dp', and no 0/ folder or
+// constant/domain is written.
+TEST(TutorialSmoke, TypoInBlockParticlesDictIsReported)
+{
+    ScratchDirectory dir("typo");
+    const fs::path caseDir = copyTutorial("verification/hydrostaticTank", dir);
+    const fs::path dictPath = caseDir / "system" / "blockParticlesDict";
+    std::string text = readText(dictPath);
+    const std::string entry = "dp          0.01;";
+    const auto at = text.find(entry);
+    ASSERT_NE(at, std::string::npos) << "the tutorial no longer writes '" << entry << "'";
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    text.replace(at, entry.size(), "dp          ten;");
+    std::ofstream(dictPath) << text;
+
+    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
+    EXPECT_NE(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("system/blockParticlesDict:" + std::to_string(line) + ":"),
+              std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("keyword 'dp'"), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(caseDir / "0"));
+    EXPECT_FALSE(fs::exists(caseDir / "constant" / "domain"));
+}
+
+// -help: exit code 0 and the usage names the -case option; an unknown option: non-zero exit
+// code naming the option.
+TEST(TutorialSmoke, CommandLine)
+{
+    ScratchDirectory dir("commandLine");
+    const RunResult help = runBlockParticles("-help", dir);
+    EXPECT_EQ(help.exitCode, 0) << help.output;
+    EXPECT_NE(help.output.find("-case"), std::string::npos) << help.output;
+
+    const RunResult unknown = runBlockParticles("-noSuchOption", dir);
+    EXPECT_NE(unknown.exitCode, 0) << unknown.output;
+    EXPECT_NE(unknown.output.find("noSuchOption"), std::string::npos) << unknown.output;
+}
