@@ -115,7 +115,8 @@ TEST(SolverVerification, PoiseuilleStartUpFlow)
         const ParticleSet particles = readTime(tutorial, name, &t);
         const scalar error = maxVelocityError(
             particles, [t](scalar z) { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
-        std::printf("Poiseuille t = %s s: L-inf error %.3e of the steady maximum\n", name, error / 1.25e-5);
+        std::printf("Poiseuille t = %s s: L-inf error %.3e of the steady maximum\n", name,
+                    error / 1.25e-5);
         EXPECT_LE(error, 0.02 * 1.25e-5) << "t = " << name;
     }
 }
@@ -129,8 +130,10 @@ TEST(SolverVerification, CouetteStartUpFlow)
         scalar t = 0;
         const ParticleSet particles = readTime(tutorial, name, &t);
         const scalar error = maxVelocityError(
-            particles, [t](scalar z) { return couetteStartupVelocity(std::clamp(z, 0.0, 1e-3), t, 1.25e-5, 1e-6, 1e-3); });
-        std::printf("Couette t = %s s: L-inf error %.3e of the plate speed\n", name, error / 1.25e-5);
+            particles, [t](scalar z)
+            { return couetteStartupVelocity(std::clamp(z, 0.0, 1e-3), t, 1.25e-5, 1e-6, 1e-3); });
+        std::printf("Couette t = %s s: L-inf error %.3e of the plate speed\n", name,
+                    error / 1.25e-5);
         EXPECT_LE(error, 0.02 * 1.25e-5) << "t = " << name;
     }
 }
@@ -157,7 +160,8 @@ TEST(SolverVerification, PoiseuilleConvergesWithResolution)
         const scalar error = maxVelocityError(
             particles, [t](scalar z) { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
         errors[n++] = error;
-        std::printf("Poiseuille, %d across: L-inf error %.3e of the steady maximum\n", across, error / 1.25e-5);
+        std::printf("Poiseuille, %d across: L-inf error %.3e of the steady maximum\n", across,
+                    error / 1.25e-5);
         if (previous > 0)
         {
             EXPECT_LT(error, previous) << across << " particles across";
@@ -185,7 +189,8 @@ TEST(SolverVerification, TaylorGreenEnergyDecay)
         scalar energy = 0, mass = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
-            energy += 0.5 * particles.mass[i] * (particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
+            energy += 0.5 * particles.mass[i] *
+                      (particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
             mass += particles.mass[i];
         }
         energy /= mass;

@@ -24,8 +24,8 @@ public:
         static int counter = 0;
         const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial;
         dir_ = fs::temp_directory_path() /
-               ("isph_" + fs::path(tutorial).filename().string() + "_" + std::to_string(::getpid()) +
-                "_" + std::to_string(counter++));
+               ("isph_" + fs::path(tutorial).filename().string() + "_" +
+                std::to_string(::getpid()) + "_" + std::to_string(counter++));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         for (const char* sub : {"system", "constant"})
@@ -55,8 +55,9 @@ public:
     /// Runs an application of the suite on the case; returns its exit status.
     int run(const std::string& application) const
     {
-        const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/" + application + " -case " +
-                                    path() + " > " + path("log." + application) + " 2>&1";
+        const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/" + application +
+                                    " -case " + path() + " > " + path("log." + application) +
+                                    " 2>&1";
         return WEXITSTATUS(std::system(command.c_str()));
     }
 

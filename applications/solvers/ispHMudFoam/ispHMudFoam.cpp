@@ -10,8 +10,9 @@
 int main(int argc, char** argv)
 {
     using namespace ISPH;
-    const Arguments args(argc, argv, "ispHMudFoam",
-                         "Incompressible SPH solver for waves over fluid mud (Hejazi et al. 2024).");
+    const Arguments args(
+        argc, argv, "ispHMudFoam",
+        "Incompressible SPH solver for waves over fluid mud (Hejazi et al. 2024).");
     try
     {
         printBanner("ispHMudFoam", args.caseDir());

@@ -26,7 +26,8 @@ void extrapolateBoundaryPressure(const NeighbourList& list, const ParticleSet& p
                 continue;
             }
             // list.dx = r_d - r_f
-            weighted += (pressure[f] + particles.rho[f] * (gx * list.dx[k] + gz * list.dz[k])) * list.W[k];
+            weighted +=
+                (pressure[f] + particles.rho[f] * (gx * list.dx[k] + gz * list.dz[k])) * list.W[k];
             weights += list.W[k];
         }
         pressure[d] = weights > 0 ? weighted / weights : 0.0;

@@ -14,7 +14,8 @@ FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
 {
     if (!(gamma_ > 0 && gamma_ < 1))
     {
-        dict.error("densityRatio", "gamma of eq. 15 must lie between 0 and 1 (0.9 to 0.98 in the paper)");
+        dict.error("densityRatio",
+                   "gamma of eq. 15 must lie between 0 and 1 (0.9 to 0.98 in the paper)");
     }
 }
 
@@ -107,8 +108,10 @@ void FreeSurface::completeSupport(const NeighbourList& list, ParticleSet& partic
     {
         fields.ax[i] = fields.sigma[i];
         forEachMirror(list, particles, fields, static_cast<std::size_t>(i),
-                      [&](std::size_t, scalar, scalar, scalar, scalar W, scalar) { fields.ax[i] += W; });
-        fields.curvature[i] = fields.freeSurface[i] ? std::clamp(sigma0_ / fields.ax[i], 0.5, 2.0) : 1.0;
+                      [&](std::size_t, scalar, scalar, scalar, scalar W, scalar)
+                      { fields.ax[i] += W; });
+        fields.curvature[i] =
+            fields.freeSurface[i] ? std::clamp(sigma0_ / fields.ax[i], 0.5, 2.0) : 1.0;
     }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)

@@ -34,7 +34,8 @@ public:
     /// the inter-particle averages see a complete support; and gives the surface particles
     /// eq. 18's curvature factor c_s = sum W_std / sum W = sigma0 / sigma_s (with the mirrors),
     /// 1 on a flat surface, clamped to [0.5, 2].
-    void completeSupport(const NeighbourList& list, ParticleSet& particles, FlowFields& fields) const;
+    void completeSupport(const NeighbourList& list, ParticleSet& particles,
+                         FlowFields& fields) const;
 
     scalar densityRatio() const { return gamma_; }
 

@@ -25,8 +25,8 @@ namespace ISPH
 /// on the surface itself (a surface particle is reflected through its own plane, without an
 /// image of itself: P_s = 0).
 template <class Visit>
-void forEachMirror(const NeighbourList& list, const ParticleSet& particles, const FlowFields& fields,
-                   std::size_t i, Visit visit)
+void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
+                   const FlowFields& fields, std::size_t i, Visit visit)
 {
     if (particles.kind[i] != ParticleKind::fluid || !fields.mirrorParticles)
     {
@@ -55,7 +55,8 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles, cons
     const scalar az = onSurface ? 0.0 : list.dz[nearest];
     const scalar support = list.kernel().supportRadius();
     const scalar scale = list.gradientScale();
-    auto image = [&](std::size_t j, scalar rijX, scalar rijZ) {
+    auto image = [&](std::size_t j, scalar rijX, scalar rijZ)
+    {
         // b = r_j - r_s, its signed distance h from the plane, r_i - r_j' = r_ij + 2 h n.
         const scalar h = (ax - rijX) * nx + (az - rijZ) * nz;
         if (h >= -1e-3 * support)

@@ -33,7 +33,8 @@ std::size_t keepOffWalls(const NeighbourList& list, ParticleSet& particles, scal
             }
             particles.x[i] += (minDistance - d) * nx;
             particles.z[i] += (minDistance - d) * nz;
-            const scalar into = (particles.u[i] - particles.u[b]) * nx + (particles.w[i] - particles.w[b]) * nz;
+            const scalar into =
+                (particles.u[i] - particles.u[b]) * nx + (particles.w[i] - particles.w[b]) * nz;
             if (into < 0)
             {
                 particles.u[i] -= into * nx;

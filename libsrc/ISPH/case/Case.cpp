@@ -17,9 +17,8 @@ TimeControl TimeControl::read(const Dictionary& dict)
     t.startTime = dict.getOrDefault<scalar>("startTime", 0.0);
     t.endTime = dict.get<scalar>("endTime");
     t.deltaT = dict.get<scalar>("deltaT");
-    t.writeControl = dict.getWordOrDefault("writeControl",
-                                           {"timeStep", "runTime", "adjustableRunTime"},
-                                           "adjustableRunTime");
+    t.writeControl = dict.getWordOrDefault(
+        "writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "adjustableRunTime");
     t.writeInterval = dict.get<scalar>("writeInterval");
     t.timePrecision = dict.getOrDefault<int>("timePrecision", 6);
     if (!(t.endTime > t.startTime))
@@ -54,7 +53,8 @@ Case::Case(const std::string& root) : root_(root)
     }
     if (!exists("system/controlDict"))
     {
-        throw FatalError("'" + root + "' is not a case directory: no " + path("system/controlDict"));
+        throw FatalError("'" + root + "' is not a case directory: no " +
+                         path("system/controlDict"));
     }
     controlDict_ = std::make_shared<Dictionary>(readDict("system/controlDict"));
     time_ = TimeControl::read(*controlDict_);
@@ -102,7 +102,8 @@ TimeFolder Case::startFolder() const
     }
     for (const auto& folder : folders)
     {
-        if (std::abs(folder.value - time_.startTime) <= 1e-12 * std::max(1.0, std::abs(time_.startTime)))
+        if (std::abs(folder.value - time_.startTime) <=
+            1e-12 * std::max(1.0, std::abs(time_.startTime)))
         {
             return folder;
         }

@@ -9,8 +9,8 @@ namespace ISPH
 
 struct Domain
 {
-    scalar dp = 0;       // initial particle spacing L0 (m)
-    vector min, max;     // particles leaving this box stop the run
+    scalar dp = 0;   // initial particle spacing L0 (m)
+    vector min, max; // particles leaving this box stop the run
     bool periodicX = false;
     bool periodicZ = false;
 

@@ -45,8 +45,8 @@ public:
         auto found = table().find(name);
         if (found == table().end())
         {
-            throw FatalError(context + ": unknown type '" + name + "'; valid types are: " +
-                             names());
+            throw FatalError(context + ": unknown type '" + name +
+                             "'; valid types are: " + names());
         }
         return found->second(std::forward<Args>(args)...);
     }

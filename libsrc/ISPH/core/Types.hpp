@@ -42,10 +42,22 @@ struct vector
     constexpr bool operator!=(const vector& b) const { return !(*this == b); }
 };
 
-inline constexpr vector operator*(scalar s, const vector& v) { return v * s; }
-inline constexpr scalar dot(const vector& a, const vector& b) { return a.x * b.x + a.z * b.z; }
-inline scalar mag(const vector& a) { return std::sqrt(dot(a, a)); }
-inline constexpr scalar magSqr(const vector& a) { return dot(a, a); }
+inline constexpr vector operator*(scalar s, const vector& v)
+{
+    return v * s;
+}
+inline constexpr scalar dot(const vector& a, const vector& b)
+{
+    return a.x * b.x + a.z * b.z;
+}
+inline scalar mag(const vector& a)
+{
+    return std::sqrt(dot(a, a));
+}
+inline constexpr scalar magSqr(const vector& a)
+{
+    return dot(a, a);
+}
 
 constexpr scalar pi = 3.14159265358979323846;
 

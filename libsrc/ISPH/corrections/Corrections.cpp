@@ -15,7 +15,8 @@ XSPHCorrection::XSPHCorrection(const Dictionary& dict)
     }
 }
 
-void XSPHCorrection::apply(const NeighbourList& list, ParticleSet& particles, FlowFields& fields) const
+void XSPHCorrection::apply(const NeighbourList& list, ParticleSet& particles,
+                           FlowFields& fields) const
 {
     const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)
@@ -34,7 +35,8 @@ void XSPHCorrection::apply(const NeighbourList& list, ParticleSet& particles, Fl
             {
                 continue;
             }
-            const scalar c = 2 * particles.mass[j] / (particles.rho[i] + particles.rho[j]) * list.W[k];
+            const scalar c =
+                2 * particles.mass[j] / (particles.rho[i] + particles.rho[j]) * list.W[k];
             fields.ax[i] += c * (particles.u[j] - particles.u[i]);
             fields.az[i] += c * (particles.w[j] - particles.w[i]);
         }
@@ -61,7 +63,8 @@ CollisionCorrection::CollisionCorrection(const Dictionary& dict, scalar dp)
     }
 }
 
-void CollisionCorrection::apply(const NeighbourList& list, ParticleSet& particles, FlowFields& fields) const
+void CollisionCorrection::apply(const NeighbourList& list, ParticleSet& particles,
+                                FlowFields& fields) const
 {
     const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)
@@ -143,7 +146,8 @@ void ParticleShifting::apply(const NeighbourList& list, ParticleSet& particles, 
             gradX += c * list.dx[k];
             gradZ += c * list.dz[k];
         }
-        const scalar speed = std::sqrt(particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
+        const scalar speed =
+            std::sqrt(particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
         const scalar D = coefficient_ * h_ * speed * dt;
         fields.shiftX[i] = -D * gradX;
         fields.shiftZ[i] = -D * gradZ;
@@ -164,7 +168,8 @@ void ParticleShifting::apply(const NeighbourList& list, ParticleSet& particles, 
         long surface = fields.freeSurface[i] ? i : -1;
         for (int k = list.start[i]; k < list.start[i + 1] && surface < 0; ++k)
         {
-            if (fields.freeSurface[list.neighbour[k]] && particles.kind[list.neighbour[k]] == ParticleKind::fluid)
+            if (fields.freeSurface[list.neighbour[k]] &&
+                particles.kind[list.neighbour[k]] == ParticleKind::fluid)
             {
                 surface = list.neighbour[k];
             }

@@ -55,7 +55,8 @@ class ParticleShifting
 public:
     ParticleShifting(const Dictionary& dict, scalar h, scalar dp, scalar W_dp);
     /// Computes the shift at the positions of `list` and adds it to the particle positions.
-    void apply(const NeighbourList& list, ParticleSet& particles, FlowFields& fields, scalar dt) const;
+    void apply(const NeighbourList& list, ParticleSet& particles, FlowFields& fields,
+               scalar dt) const;
 
 private:
     scalar coefficient_;

@@ -13,8 +13,8 @@ void writeAtomically(const std::string& path, const std::function<void(const std
 {
     namespace fs = std::filesystem;
     const fs::path target(path);
-    const fs::path temporary =
-        target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" +
+                                                       std::to_string(getpid()));
     try
     {
         write(temporary.string());
@@ -30,22 +30,24 @@ void writeAtomically(const std::string& path, const std::function<void(const std
     if (ec)
     {
         fs::remove(temporary, ec);
-        throw FatalError("cannot rename '" + temporary.string() + "' to '" + path + "': " +
-                         ec.message());
+        throw FatalError("cannot rename '" + temporary.string() + "' to '" + path +
+                         "': " + ec.message());
     }
 }
 
 void writeTextAtomically(const std::string& path, const std::string& text)
 {
-    writeAtomically(path, [&](const std::string& temporary) {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out)
-        {
-            throw FatalError("cannot write file '" + temporary + "'");
-        }
-    });
+    writeAtomically(path,
+                    [&](const std::string& temporary)
+                    {
+                        std::ofstream out(temporary, std::ios::binary);
+                        out << text;
+                        out.close();
+                        if (!out)
+                        {
+                            throw FatalError("cannot write file '" + temporary + "'");
+                        }
+                    });
 }
 
 } // namespace ISPH

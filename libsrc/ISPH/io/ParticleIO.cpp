@@ -133,18 +133,20 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
     timeValue->InsertNextValue(time);
     poly->GetFieldData()->AddArray(timeValue);
 
-    writeAtomically(path, [&](const std::string& temporary) {
-        vtkNew<vtkXMLPolyDataWriter> writer;
-        writer->SetFileName(temporary.c_str());
-        writer->SetInputData(poly);
-        writer->SetDataModeToAppended();
-        writer->EncodeAppendedDataOff();
-        writer->SetCompressorTypeToZLib();
-        if (writer->Write() != 1)
-        {
-            throw FatalError("cannot write particle file '" + temporary + "'");
-        }
-    });
+    writeAtomically(path,
+                    [&](const std::string& temporary)
+                    {
+                        vtkNew<vtkXMLPolyDataWriter> writer;
+                        writer->SetFileName(temporary.c_str());
+                        writer->SetInputData(poly);
+                        writer->SetDataModeToAppended();
+                        writer->EncodeAppendedDataOff();
+                        writer->SetCompressorTypeToZLib();
+                        if (writer->Write() != 1)
+                        {
+                            throw FatalError("cannot write particle file '" + temporary + "'");
+                        }
+                    });
 }
 
 ParticleSet readParticles(const std::string& path, scalar* time)

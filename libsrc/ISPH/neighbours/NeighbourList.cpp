@@ -9,7 +9,8 @@ namespace ISPH
 {
 
 NeighbourList::NeighbourList(const Domain& domain, const KernelTable& kernel)
-    : kernel_(kernel), origin_(domain.min), periodicX_(domain.periodicX), periodicZ_(domain.periodicZ)
+    : kernel_(kernel), origin_(domain.min), periodicX_(domain.periodicX),
+      periodicZ_(domain.periodicZ)
 {
     const scalar support = kernel.supportRadius();
     const vector size = domain.size();
@@ -20,7 +21,8 @@ NeighbourList::NeighbourList(const Domain& domain, const KernelTable& kernel)
     if ((periodicX_ && size.x < 2 * support) || (periodicZ_ && size.z < 2 * support))
     {
         throw FatalError("constant/domain: a periodic length is shorter than twice the kernel "
-                         "support 2h = " + formatScalar(support) + " m");
+                         "support 2h = " +
+                         formatScalar(support) + " m");
     }
     cellsX_ = std::max(1, static_cast<int>(std::floor(size.x / support)));
     cellsZ_ = std::max(1, static_cast<int>(std::floor(size.z / support)));
@@ -31,8 +33,10 @@ NeighbourList::NeighbourList(const Domain& domain, const KernelTable& kernel)
 
 int NeighbourList::cellIndex(scalar x, scalar z) const
 {
-    const int cx = std::clamp(static_cast<int>(std::floor((x - origin_.x) / cellSizeX_)), 0, cellsX_ - 1);
-    const int cz = std::clamp(static_cast<int>(std::floor((z - origin_.z) / cellSizeZ_)), 0, cellsZ_ - 1);
+    const int cx =
+        std::clamp(static_cast<int>(std::floor((x - origin_.x) / cellSizeX_)), 0, cellsX_ - 1);
+    const int cz =
+        std::clamp(static_cast<int>(std::floor((z - origin_.z) / cellSizeZ_)), 0, cellsZ_ - 1);
     return cz * cellsX_ + cx;
 }
 
@@ -52,7 +56,8 @@ void NeighbourList::forEachCandidate(std::size_t i, const ParticleSet& particles
         {
             c = (c + cellsX_) % cellsX_;
         }
-        if (c >= 0 && c < cellsX_ && std::find(columns, columns + nColumns, c) == columns + nColumns)
+        if (c >= 0 && c < cellsX_ &&
+            std::find(columns, columns + nColumns, c) == columns + nColumns)
         {
             columns[nColumns++] = c;
         }
@@ -145,15 +150,17 @@ void NeighbourList::build(const ParticleSet& particles)
     for (std::size_t i = 0; i < n; ++i)
     {
         int k = start[i];
-        forEachCandidate(i, particles, [&](std::size_t j, scalar ddx, scalar ddz, scalar r2) {
-            neighbour[k] = static_cast<int>(j);
-            dx[k] = ddx;
-            dz[k] = ddz;
-            r[k] = std::max(std::sqrt(r2), 1e-9 * kernel_.h());
-            kernel_.evaluate(r[k], W[k], dWdr[k]);
-            dWdr[k] *= gradientScale_;
-            ++k;
-        });
+        forEachCandidate(i, particles,
+                         [&](std::size_t j, scalar ddx, scalar ddz, scalar r2)
+                         {
+                             neighbour[k] = static_cast<int>(j);
+                             dx[k] = ddx;
+                             dz[k] = ddz;
+                             r[k] = std::max(std::sqrt(r2), 1e-9 * kernel_.h());
+                             kernel_.evaluate(r[k], W[k], dWdr[k]);
+                             dWdr[k] *= gradientScale_;
+                             ++k;
+                         });
     }
 }
 

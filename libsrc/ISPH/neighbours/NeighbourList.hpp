@@ -56,12 +56,13 @@ public:
 
     // Compressed rows: the pairs of particle i are start[i] .. start[i+1]-1.
     std::vector<int> start;
-    std::vector<int> neighbour;           // j
-    std::vector<scalar> dx, dz, r;        // r_i - r_j and its length
-    std::vector<scalar> W, dWdr;          // kernel and its radial derivative
+    std::vector<int> neighbour;    // j
+    std::vector<scalar> dx, dz, r; // r_i - r_j and its length
+    std::vector<scalar> W, dWdr;   // kernel and its radial derivative
 
 private:
-    template <class Visit> void forEachCandidate(std::size_t i, const ParticleSet& particles, Visit visit) const;
+    template <class Visit>
+    void forEachCandidate(std::size_t i, const ParticleSet& particles, Visit visit) const;
     int cellIndex(scalar x, scalar z) const;
 
     const KernelTable& kernel_;

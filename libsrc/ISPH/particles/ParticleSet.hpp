@@ -26,15 +26,15 @@ const char* kindName(ParticleKind kind);
 class ParticleSet
 {
 public:
-    std::vector<scalar> x, z;         // position (m)
-    std::vector<scalar> u, w;         // velocity (m/s)
-    std::vector<scalar> p;            // pressure (Pa)
-    std::vector<scalar> rho;          // density (kg/m3)
-    std::vector<scalar> mass;         // kg per unit width (2D)
-    std::vector<std::uint8_t> phase;  // index into the phase list of transportProperties
-    std::vector<ParticleKind> kind;   // fluid / wall / dummy
-    std::vector<label> id;            // stable identifier, kept through reordering
-    std::vector<scalar> wallNormalX;  // boundary particles: unit normal pointing into the fluid
+    std::vector<scalar> x, z;        // position (m)
+    std::vector<scalar> u, w;        // velocity (m/s)
+    std::vector<scalar> p;           // pressure (Pa)
+    std::vector<scalar> rho;         // density (kg/m3)
+    std::vector<scalar> mass;        // kg per unit width (2D)
+    std::vector<std::uint8_t> phase; // index into the phase list of transportProperties
+    std::vector<ParticleKind> kind;  // fluid / wall / dummy
+    std::vector<label> id;           // stable identifier, kept through reordering
+    std::vector<scalar> wallNormalX; // boundary particles: unit normal pointing into the fluid
     std::vector<scalar> wallNormalZ;
     std::vector<scalar> wallDistance; // boundary particles: distance behind the wall surface
 

@@ -40,7 +40,8 @@ Phases::Phases(const Dictionary& transportProperties)
     }
 }
 
-std::size_t Phases::index(const word& name, const Dictionary& dict, const std::string& keyword) const
+std::size_t Phases::index(const word& name, const Dictionary& dict,
+                          const std::string& keyword) const
 {
     for (std::size_t i = 0; i < phases_.size(); ++i)
     {

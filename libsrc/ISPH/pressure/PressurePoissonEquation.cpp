@@ -112,25 +112,28 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         }
         // Mirror particles beyond the free surface (eqs. 17, 19): the image j' of neighbour j
         // has P_j' = -P_j, so its term w (P_i + P_j) adds w to the diagonal and +w to column j.
-        forEachMirror(list, particles, fields, i, [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr) {
-            const scalar weight = -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
-                                  (d * (particles.rho[i] + particles.rho[j]));
-            diagonal += weight;
-            if (j == static_cast<std::size_t>(i))
-            {
-                diagonal += weight;
-                return;
-            }
-            const int column = rowOf_[j];
-            for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
-            {
-                if (inner[a] == column)
-                {
-                    value[a] += weight;
-                    break;
-                }
-            }
-        });
+        forEachMirror(list, particles, fields, i,
+                      [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
+                      {
+                          const scalar weight =
+                              -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
+                              (d * (particles.rho[i] + particles.rho[j]));
+                          diagonal += weight;
+                          if (j == static_cast<std::size_t>(i))
+                          {
+                              diagonal += weight;
+                              return;
+                          }
+                          const int column = rowOf_[j];
+                          for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
+                          {
+                              if (inner[a] == column)
+                              {
+                                  value[a] += weight;
+                                  break;
+                              }
+                          }
+                      });
         inner[diagonalAt] = row;
         value[diagonalAt] = diagonal > 0 ? diagonal : 1.0; // an isolated unknown: P_i = 0
         // Eigen expects increasing column indices within a row: insertion sort (short rows).
@@ -256,23 +259,29 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
         {
             const int j = list.neighbour[k];
             const bool boundary = particles.kind[j] != ParticleKind::fluid;
-            const scalar pj = boundary ? pressure[i] - neumannPressureDifference(list, particles, u, w, dt, g, i, k)
+            const scalar pj = boundary ? pressure[i] - neumannPressureDifference(list, particles, u,
+                                                                                 w, dt, g, i, k)
                                        : pressure[j];
             const scalar rhoJ = boundary ? rhoI : particles.rho[j];
             // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16).
             const scalar average = (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ);
-            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) * average / list.r[k];
+            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) *
+                             average / list.r[k];
             gx += c * list.dx[k];
             gz += c * list.dz[k];
         }
         // Mirror particles beyond the free surface (eqs. 16, 18), pressure -P_j.
-        forEachMirror(list, particles, fields, i, [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr) {
-            const scalar rhoJ = particles.rho[j];
-            const scalar average = (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
-            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr) * average;
-            gx += c * ex;
-            gz += c * ez;
-        });
+        forEachMirror(list, particles, fields, i,
+                      [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)
+                      {
+                          const scalar rhoJ = particles.rho[j];
+                          const scalar average =
+                              (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
+                          const scalar c =
+                              curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr) * average;
+                          gx += c * ex;
+                          gz += c * ez;
+                      });
         ax[i] -= gx / particles.mass[i];
         az[i] -= gz / particles.mass[i];
     }

@@ -11,7 +11,8 @@
 // stays symmetric. The hydrostatic state is then an exact fixed point of the discrete
 // scheme. Written with positive weights w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) the matrix
 // is symmetric positive (semi-)definite:
-//   sum_{j fluid} w_ij (P_i - P_j) = -(1/dt) div(u*)_i / sigma_i - sum_{b boundary} w_ib G_ib . r_ib .
+//   sum_{j fluid} w_ij (P_i - P_j) = -(1/dt) div(u*)_i / sigma_i - sum_{b boundary} w_ib G_ib .
+//   r_ib .
 // The divergence is eq. 10's with the inter-particle velocity of eq. 8 in its consistent
 // form, u_ij_bar - u_i = mu_j (u_j - u_i) / (mu_i + mu_j), over the fluid neighbours, with the
 // correction matrix L_i of eq. 35 so that it stays exact for a linear field where the
@@ -69,7 +70,7 @@ private:
     std::vector<int> surface_;    // the Dirichlet (free-surface) fluid particles
     std::vector<int> rowLength_;
     int rows_ = 0;
-    bool singular_ = false; // no Dirichlet node: pressure defined up to a constant
+    bool singular_ = false;  // no Dirichlet node: pressure defined up to a constant
     bool dirichlet_ = false; // a free surface: mirror terms, the matrix is not symmetric
     scalar divergenceRms_ = 0;
 };

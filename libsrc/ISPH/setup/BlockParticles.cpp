@@ -100,8 +100,8 @@ void BlockParticles::readFluid(const Dictionary& fluid)
             {
                 r.error("max", "must be above and right of min " + show(region.min));
             }
-            region.polygon = {region.min, {region.max.x, region.min.z}, region.max,
-                              {region.min.x, region.max.z}};
+            region.polygon = {
+                region.min, {region.max.x, region.min.z}, region.max, {region.min.x, region.max.z}};
         }
         else
         {
@@ -154,7 +154,8 @@ void BlockParticles::readWalls(const Dictionary& walls)
             {
                 w.error("end", "plate is shorter than dp/2");
             }
-            if (mag(base.normal) == 0 || std::abs(dot(along, base.normal)) > 1e-9 * mag(along) * mag(base.normal))
+            if (mag(base.normal) == 0 ||
+                std::abs(dot(along, base.normal)) > 1e-9 * mag(along) * mag(base.normal))
             {
                 w.error("normal", "must be a non-zero vector perpendicular to the plate");
             }
@@ -169,9 +170,8 @@ void BlockParticles::readWalls(const Dictionary& walls)
             w.error("max", "must be above and right of min " + show(lo));
         }
         const auto open = w.getOrDefault<std::vector<word>>("open", {"top"});
-        auto closed = [&](const char* side) {
-            return std::find(open.begin(), open.end(), side) == open.end();
-        };
+        auto closed = [&](const char* side)
+        { return std::find(open.begin(), open.end(), side) == open.end(); };
         for (const auto& side : open)
         {
             if (side != "top" && side != "bottom" && side != "left" && side != "right")
@@ -180,7 +180,8 @@ void BlockParticles::readWalls(const Dictionary& walls)
             }
         }
         auto addSide = [&](const char* side, vector start, vector end, vector normal,
-                           bool extendStart, bool extendEnd) {
+                           bool extendStart, bool extendEnd)
+        {
             Wall wall = base;
             wall.name = name + "." + side;
             wall.start = start;
@@ -282,7 +283,8 @@ void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf
             const bool corner = i < 0 || i >= n;
             for (int k = 0; k < rows; ++k)
             {
-                const vector p = wall.start + tangent * ((i + 0.5) * dp_) - wall.normal * ((k + 0.5) * dp_);
+                const vector p =
+                    wall.start + tangent * ((i + 0.5) * dp_) - wall.normal * ((k + 0.5) * dp_);
                 const bool isWall = k == 0 && (!corner || i == -1 || i == n);
                 particles.push(p.x, p.z, isWall ? ParticleKind::wall : ParticleKind::dummy,
                                static_cast<std::uint8_t>(wall.phase), rho * dp_ * dp_, rho);
@@ -298,7 +300,8 @@ void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf
     }
 }
 
-void BlockParticles::removeWallOverlaps(ParticleSet& particles, const std::vector<int>& regionOf) const
+void BlockParticles::removeWallOverlaps(ParticleSet& particles,
+                                        const std::vector<int>& regionOf) const
 {
     // A fluid particle overlaps a wall when it lies closer than dp/2 in front of the wall
     // surface or inside the wall's rows, within the wall's extent (corner fill included).
@@ -353,8 +356,10 @@ void BlockParticles::removeWallOverlaps(ParticleSet& particles, const std::vecto
 void BlockParticles::setInitialConditions(ParticleSet& particles) const
 {
     const Dictionary& ic = dict_.subDictOrEmpty("initialConditions");
-    const word pressure = ic.getWordOrDefault("pressure", {"none", "hydrostatic", "taylorGreen"}, "none");
-    const word velocityField = ic.getWordOrDefault("velocityField", {"uniform", "taylorGreen"}, "uniform");
+    const word pressure =
+        ic.getWordOrDefault("pressure", {"none", "hydrostatic", "taylorGreen"}, "none");
+    const word velocityField =
+        ic.getWordOrDefault("velocityField", {"uniform", "taylorGreen"}, "uniform");
     const vector velocity = ic.getOrDefault<vector>("velocity", vector{});
     scalar amplitude = 1;
     scalar length = 1;
@@ -374,8 +379,10 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
         if (velocityField == "taylorGreen")
         {
             // Taylor-Green vortex at t = 0: u = -U cos kx sin kz, w = U sin kx cos kz.
-            particles.u[i] = -amplitude * std::cos(k * particles.x[i]) * std::sin(k * particles.z[i]);
-            particles.w[i] = amplitude * std::sin(k * particles.x[i]) * std::cos(k * particles.z[i]);
+            particles.u[i] =
+                -amplitude * std::cos(k * particles.x[i]) * std::sin(k * particles.z[i]);
+            particles.w[i] =
+                amplitude * std::sin(k * particles.x[i]) * std::cos(k * particles.z[i]);
         }
         else
         {
@@ -419,7 +426,8 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
             }
             else if (fluidSeen)
             {
-                particles.p[i] = gz * (above + particles.rho[i] * (lowestFluidBottom - particles.z[i]));
+                particles.p[i] =
+                    gz * (above + particles.rho[i] * (lowestFluidBottom - particles.z[i]));
             }
         }
     }
@@ -470,7 +478,8 @@ void BlockParticles::printSummary(const ParticleSet& particles, std::ostream& ou
     out << "Particles: " << particles.size() << "  (dp = " << dp_ << " m, "
         << (staggered_ ? "staggered" : "square") << " lattice)\n";
     out << "    " << std::left << std::setw(12) << "phase" << std::right << std::setw(10) << "fluid"
-        << std::setw(10) << "wall" << std::setw(10) << "dummy" << "\n";
+        << std::setw(10) << "wall" << std::setw(10) << "dummy"
+        << "\n";
     for (std::size_t ph = 0; ph < phases_.size(); ++ph)
     {
         std::size_t count[3] = {0, 0, 0};
@@ -488,7 +497,8 @@ void BlockParticles::printSummary(const ParticleSet& particles, std::ostream& ou
     out << "Domain: " << show(domain_.min) << " to " << show(domain_.max);
     if (domain_.periodicX || domain_.periodicZ)
     {
-        out << ", periodic in" << (domain_.periodicX ? " x" : "") << (domain_.periodicZ ? " z" : "");
+        out << ", periodic in" << (domain_.periodicX ? " x" : "")
+            << (domain_.periodicZ ? " z" : "");
     }
     out << "\n";
 }

@@ -28,7 +28,8 @@ namespace ISPH
 class BlockParticles
 {
 public:
-    /// Reads and checks the dictionary; `g` is constant/g (for hydrostatic pressure).
+    /// Reads and checks the dictionary (which must outlive the object); `g` is constant/g (for
+    /// hydrostatic pressure).
     BlockParticles(const Dictionary& dict, const Phases& phases, vector g);
 
     /// Builds the particles; throws FatalError on overlaps (unless overlap priority).

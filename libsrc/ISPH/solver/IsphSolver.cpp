@@ -27,10 +27,6 @@ void onSignal(int)
     stopRequested = true;
 }
 
-Dictionary optionalDict(const Case& runCase, const std::string& relative)
-{
-    return runCase.exists(relative) ? runCase.readDict(relative) : Dictionary::readString("", relative);
-}
 } // namespace
 
 void IsphSolver::requestStop()
@@ -59,7 +55,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     if (solution.isDict("freeSurface"))
     {
         freeSurface_.emplace(solution.subDict("freeSurface"), sigma0_);
-        fields_.mirrorParticles = solution.subDict("freeSurface").getOrDefault<bool>("mirrorParticles", true);
+        fields_.mirrorParticles =
+            solution.subDict("freeSurface").getOrDefault<bool>("mirrorParticles", true);
     }
     const Dictionary& incompressibility = solution.subDictOrEmpty("incompressibility");
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
@@ -87,7 +84,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     wallDistance_ = solution.getOrDefault<scalar>("minWallDistance", 0.25);
     if (!(wallDistance_ >= 0 && wallDistance_ < 0.5))
     {
-        solution.error("minWallDistance", "the closest approach to a wall surface (in dp) must lie in [0, 0.5)");
+        solution.error("minWallDistance",
+                       "the closest approach to a wall surface (in dp) must lie in [0, 0.5)");
     }
     maxFailedSolves_ = solution.getOrDefault<int>("maxFailedSolves", 5);
 
@@ -107,8 +105,9 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         {
             throw FatalError(runCase.path(start.name + "/particles.vtp") + ": particle " +
                              std::to_string(particles_.id[i]) + " has phase " +
-                             std::to_string(particles_.phase[i]) + " but transportProperties lists " +
-                             std::to_string(phases_.size()) + " phases");
+                             std::to_string(particles_.phase[i]) +
+                             " but transportProperties lists " + std::to_string(phases_.size()) +
+                             " phases");
         }
     }
     fields_.resize(particles_.size());
@@ -127,12 +126,13 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     runCase.controlDict().reportUnused(std::cerr);
     phases_.dict().reportUnused(std::cerr);
 
-    log_ << "Particles: " << particles_.size() << " (fluid " << particles_.count(ParticleKind::fluid)
-         << ", wall " << particles_.count(ParticleKind::wall) << ", dummy "
+    log_ << "Particles: " << particles_.size() << " (fluid "
+         << particles_.count(ParticleKind::fluid) << ", wall "
+         << particles_.count(ParticleKind::wall) << ", dummy "
          << particles_.count(ParticleKind::dummy) << "), dp = " << domain_.dp << " m\n"
          << "Kernel: " << kernel_->type() << ", h = " << kernel_->h() << " m\n"
-         << "Pressure solver: " << ppe_->solver().type() << ", incompressibility correctors: "
-         << nCorrectors_ << "\n"
+         << "Pressure solver: " << ppe_->solver().type()
+         << ", incompressibility correctors: " << nCorrectors_ << "\n"
          << "Models: free surface " << (freeSurface_ ? "on" : "off") << ", viscosity "
          << (viscous_ ? "on" : "off") << ", XSPH " << (xsph_ ? "on" : "off") << ", collision "
          << (collision_ ? "on" : "off") << ", shifting " << (shifting_ ? "on" : "off") << "\n"
@@ -223,10 +223,11 @@ void IsphSolver::projection(scalar dt)
     if (failedSolves_ >= maxFailedSolves_)
     {
         std::ostringstream message;
-        message << "the pressure Poisson equation did not converge for " << failedSolves_
-                << " steps in a row (last: " << result.iterations << " iterations, residual "
-                << result.residual << ", " << ppe_->unknowns() << " unknowns) at time " << time_
-                << "; lower the time step (maxCo) or raise maxIter/tolerance in system/isphSolution";
+        message
+            << "the pressure Poisson equation did not converge for " << failedSolves_
+            << " steps in a row (last: " << result.iterations << " iterations, residual "
+            << result.residual << ", " << ppe_->unknowns() << " unknowns) at time " << time_
+            << "; lower the time step (maxCo) or raise maxIter/tolerance in system/isphSolution";
         throw FatalError(message.str());
     }
     // Corrector, eq. 6: u^{n+1} = u* - dt (grad P / rho).
@@ -238,8 +239,8 @@ void IsphSolver::projection(scalar dt)
         fields_.ax[i] = 0;
         fields_.az[i] = 0;
     }
-    addPressureAcceleration(*neighbours_, particles_, fields_, particles_.p, particles_.u, particles_.w,
-                            dt, g_, fields_.ax, fields_.az);
+    addPressureAcceleration(*neighbours_, particles_, fields_, particles_.p, particles_.u,
+                            particles_.w, dt, g_, fields_.ax, fields_.az);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
@@ -258,7 +259,8 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
     {
         {
             auto timer = report_.time(Stage::ppeAssembly);
-            ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt, vector{});
+            ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt,
+                            vector{});
         }
         if (ppe_->divergenceRms() * dt <= correctionTolerance_)
         {
@@ -338,8 +340,9 @@ void IsphSolver::step(scalar dt)
         surfaceCount_ = 0;
         if (freeSurface_)
         {
-            surfaceCount_ = freeSurface_->detect(*neighbours_, particles_, fields_.sigma, fields_.freeSurface,
-                                                 fields_.surfaceNormalX, fields_.surfaceNormalZ);
+            surfaceCount_ =
+                freeSurface_->detect(*neighbours_, particles_, fields_.sigma, fields_.freeSurface,
+                                     fields_.surfaceNormalX, fields_.surfaceNormalZ);
             freeSurface_->completeSupport(*neighbours_, particles_, fields_);
         }
     }
@@ -373,6 +376,7 @@ void IsphSolver::step(scalar dt)
     time_ += dt;
     ++stepIndex_;
     checkState();
+    report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
 }
 
 void IsphSolver::checkState() const
@@ -389,13 +393,14 @@ void IsphSolver::checkState() const
             continue;
         }
         std::ostringstream message;
-        message << "the run blew up at time " << time_ << " (step " << stepIndex_ << "): "
-                << kindName(particles_.kind[i]) << " particle " << particles_.id[i] << " of phase '"
-                << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i] << " "
-                << particles_.z[i] << ") with velocity (" << particles_.u[i] << " " << particles_.w[i]
-                << ") and pressure " << particles_.p[i] << " "
+        message << "the run blew up at time " << time_ << " (step " << stepIndex_
+                << "): " << kindName(particles_.kind[i]) << " particle " << particles_.id[i]
+                << " of phase '" << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i]
+                << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
+                << particles_.w[i] << ") and pressure " << particles_.p[i] << " "
                 << (finite ? "left the domain (constant/domain)" : "is not a number")
-                << "; last PPE solve: " << lastIterations_ << " iterations, residual " << lastResidual_
+                << "; last PPE solve: " << lastIterations_ << " iterations, residual "
+                << lastResidual_
                 << ". The time folders written so far are intact; lower maxCo or dp, or switch on "
                    "corrections (collision, shifting) in system/isphSolution";
         throw FatalError(message.str());
@@ -427,8 +432,10 @@ void IsphSolver::run()
     const scalar endTime = control.endTime;
     const scalar eps = 1e-9 * std::max(control.deltaT, 1e-12);
     // The next write time: the first multiple of writeInterval after the start.
-    scalar nextWrite = control.startTime +
-                       control.writeInterval * (std::floor((time_ - control.startTime) / control.writeInterval + 1e-6) + 1);
+    scalar nextWrite =
+        control.startTime +
+        control.writeInterval *
+            (std::floor((time_ - control.startTime) / control.writeInterval + 1e-6) + 1);
     long stepsSinceWrite = 0;
     while (time_ < endTime - eps)
     {
@@ -449,7 +456,6 @@ void IsphSolver::run()
         }
         step(dt);
         ++stepsSinceWrite;
-        report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
         bool writeNow = false;
         if (control.writeControl == "timeStep")
         {
@@ -470,7 +476,8 @@ void IsphSolver::run()
         }
         if (stopRequested)
         {
-            log_ << "Stopped by signal at time " << time_ << "; continue with startFrom latestTime\n";
+            log_ << "Stopped by signal at time " << time_
+                 << "; continue with startFrom latestTime\n";
             break;
         }
     }

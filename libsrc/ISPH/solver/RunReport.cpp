@@ -18,8 +18,9 @@ double RunReport::wallSeconds() const
 
 const char* RunReport::stageName(Stage stage)
 {
-    static const char* names[] = {"neighbours", "density",    "predictor",   "free surface", "PPE assembly",
-                                  "PPE solve",  "corrector",  "corrections", "output"};
+    static const char* names[] = {"neighbours",   "density",      "predictor",
+                                  "free surface", "PPE assembly", "PPE solve",
+                                  "corrector",    "corrections",  "output"};
     return names[static_cast<int>(stage)];
 }
 
@@ -30,7 +31,8 @@ void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidu
     ppeIterations_ += ppeIterations;
     particleSteps_ += static_cast<double>(particles);
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - lastPrint_).count() < progressInterval_ && time < endTime_)
+    if (std::chrono::duration<double>(now - lastPrint_).count() < progressInterval_ &&
+        time < endTime_)
     {
         return;
     }
@@ -40,7 +42,8 @@ void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidu
     const double eta = done > 0 ? elapsed * (1 - done) / done : 0.0;
     char line[256];
     std::snprintf(line, sizeof line,
-                  "Time = %-10.6g dt = %-9.3e step %-7ld PPE %4d it, res %8.2e  surface %6zu  %5.1f%%  ETA %.0f s",
+                  "Time = %-10.6g dt = %-9.3e step %-7ld PPE %4d it, res %8.2e  surface %6zu  "
+                  "%5.1f%%  ETA %.0f s",
                   time, dt, steps_, ppeIterations, ppeResidual, surfaceParticles, 100 * done, eta);
     out_ << line << std::endl;
 }
@@ -50,14 +53,17 @@ void RunReport::summary(std::size_t particles) const
     const double wall = wallSeconds();
     char line[256];
     out_ << "\nRun summary\n";
-    std::snprintf(line, sizeof line, "    particles            = %zu\n    steps                = %ld\n", particles, steps_);
+    std::snprintf(line, sizeof line,
+                  "    particles            = %zu\n    steps                = %ld\n", particles,
+                  steps_);
     out_ << line;
     std::snprintf(line, sizeof line, "    wall time            = %.3f s (%.3f ms per step)\n", wall,
                   steps_ ? 1e3 * wall / steps_ : 0.0);
     out_ << line;
     std::snprintf(line, sizeof line, "    mean PPE iterations  = %.1f\n", meanPpeIterations());
     out_ << line;
-    std::snprintf(line, sizeof line, "particle-steps/s = %.3e\n", wall > 0 ? particleSteps_ / wall : 0.0);
+    std::snprintf(line, sizeof line, "particle-steps/s = %.3e\n",
+                  wall > 0 ? particleSteps_ / wall : 0.0);
     out_ << line;
     out_ << "\n    stage                 seconds    share\n";
     double total = 0;
@@ -67,8 +73,9 @@ void RunReport::summary(std::size_t particles) const
     }
     for (int s = 0; s < static_cast<int>(Stage::count); ++s)
     {
-        std::snprintf(line, sizeof line, "    %-18s %10.3f   %5.1f%%\n", stageName(static_cast<Stage>(s)),
-                      seconds_[s], total > 0 ? 100 * seconds_[s] / total : 0.0);
+        std::snprintf(line, sizeof line, "    %-18s %10.3f   %5.1f%%\n",
+                      stageName(static_cast<Stage>(s)), seconds_[s],
+                      total > 0 ? 100 * seconds_[s] / total : 0.0);
         out_ << line;
     }
     out_ << std::flush;

@@ -38,8 +38,14 @@ public:
     class Timer
     {
     public:
-        Timer(RunReport& report, Stage stage) : report_(report), stage_(stage), start_(Clock::now()) {}
-        ~Timer() { report_.seconds_[static_cast<int>(stage_)] += std::chrono::duration<double>(Clock::now() - start_).count(); }
+        Timer(RunReport& report, Stage stage) : report_(report), stage_(stage), start_(Clock::now())
+        {
+        }
+        ~Timer()
+        {
+            report_.seconds_[static_cast<int>(stage_)] +=
+                std::chrono::duration<double>(Clock::now() - start_).count();
+        }
 
     private:
         RunReport& report_;

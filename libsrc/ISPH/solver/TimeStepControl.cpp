@@ -43,7 +43,8 @@ scalar TimeStepControl::deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp
     {
         movement = travel / uMax;
     }
-    const scalar viscous = nuMax > 0 ? viscousNumber_ * dp * dp / nuMax : std::numeric_limits<scalar>::max();
+    const scalar viscous =
+        nuMax > 0 ? viscousNumber_ * dp * dp / nuMax : std::numeric_limits<scalar>::max();
     return std::min({movement, viscous, maxDeltaT_});
 }
 

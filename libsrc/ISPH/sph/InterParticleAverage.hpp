@@ -21,7 +21,6 @@ inline scalar pairCoefficient(scalar sigmaI, scalar sigmaJ, scalar dWdr)
 /// reference sum_j W_ij,std of eqs. 15 and 18.
 scalar latticeNumberDensity(const KernelTable& kernel, scalar dp);
 
-
 /// The second moment of the inter-particle-average gradient on the square lattice,
 /// M2 = sum_j (1/sigma0) (-dW/dr) x_j^2 / r_j: the gradient of eq. 4 (and the Laplacian of
 /// eq. 5) of a linear (quadratic) field is M2 times the exact value. M2 is 0.92 for the hybrid

@@ -1,8 +1,8 @@
 // VTK round trip: what writeParticles writes, readParticles gives back exactly.
 
+#include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/AtomicFile.hpp"
-#include "ISPH/io/ParticleIO.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,8 @@ namespace
 {
 fs::path freshDirectory(const std::string& name)
 {
-    const fs::path dir = fs::temp_directory_path() / ("isph_" + name + "_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("isph_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -31,7 +32,8 @@ ParticleSet randomParticles(std::size_t n)
     for (std::size_t i = 0; i < n; ++i)
     {
         particles.push(uniform(random), uniform(random), static_cast<ParticleKind>(i % 3),
-                       static_cast<std::uint8_t>(i % 2), 0.1 + uniform(random), 1000 + uniform(random));
+                       static_cast<std::uint8_t>(i % 2), 0.1 + uniform(random),
+                       1000 + uniform(random));
         particles.u[i] = uniform(random);
         particles.w[i] = uniform(random);
         particles.p[i] = 1e4 * uniform(random);
@@ -72,7 +74,8 @@ TEST(ParticleIO, FileIsCompressedAppendedBinaryWithNamedArrays)
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
     EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
-    for (const char* name : {"U", "p", "rho", "mass", "phase", "kind", "id", "wallNormal", "wallDistance"})
+    for (const char* name :
+         {"U", "p", "rho", "mass", "phase", "kind", "id", "wallNormal", "wallDistance"})
     {
         EXPECT_NE(text.find("Name=\"" + std::string(name) + "\""), std::string::npos) << name;
     }
@@ -101,10 +104,12 @@ TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
     const fs::path dir = freshDirectory("atomic");
     const std::string path = (dir / "file.txt").string();
     writeTextAtomically(path, "old");
-    EXPECT_THROW(writeAtomically(path, [](const std::string& tmp) {
-                     std::ofstream(tmp) << "half";
-                     throw FatalError("interrupted");
-                 }),
+    EXPECT_THROW(writeAtomically(path,
+                                 [](const std::string& tmp)
+                                 {
+                                     std::ofstream(tmp) << "half";
+                                     throw FatalError("interrupted");
+                                 }),
                  FatalError);
     std::ifstream in(path);
     std::string content;

@@ -1,12 +1,12 @@
 // blockParticles: builds the initial particles of a case from system/blockParticlesDict and
 // writes them to 0/particles.vtp, particles.pvd and constant/domain.
 
+#include "ISPH/setup/BlockParticles.hpp"
 #include "ISPH/case/Arguments.hpp"
 #include "ISPH/case/Case.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/AtomicFile.hpp"
 #include "ISPH/io/ParticleIO.hpp"
-#include "ISPH/setup/BlockParticles.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -30,7 +30,8 @@ int main(int argc, char** argv)
         const std::string startName = runCase.timeName(runCase.time().startTime);
         std::filesystem::create_directories(runCase.path(startName));
         std::filesystem::create_directories(runCase.path("constant"));
-        writeParticles(runCase.path(startName + "/particles.vtp"), particles, runCase.time().startTime);
+        writeParticles(runCase.path(startName + "/particles.vtp"), particles,
+                       runCase.time().startTime);
         writeTextAtomically(runCase.path("constant/domain"), builder.domain().toDictionaryText());
         writeCollection(args.caseDir());
         builder.printSummary(particles, std::cout);
