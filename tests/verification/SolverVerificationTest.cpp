@@ -45,6 +45,22 @@ template <class Exact> scalar maxVelocityError(const ParticleSet& particles, Exa
     return error;
 }
 
+/// Runs a start-up flow tutorial and checks u at the five times of Morris et al. (1997).
+template <class Exact> void checkStartUpFlow(const std::string& name, Exact exact)
+{
+    TutorialCase tutorial(name);
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
+    for (const char* time : {"0.0225", "0.045", "0.1125", "0.225", "1"})
+    {
+        scalar t = 0;
+        const ParticleSet particles = readTime(tutorial, time, &t);
+        const scalar error = maxVelocityError(particles, [&](scalar z) { return exact(z, t); });
+        std::printf("%s t = %s s: L-inf error %.3e of 1.25e-5 m/s\n", name.c_str(), time,
+                    error / 1.25e-5);
+        EXPECT_LE(error, 0.02 * 1.25e-5) << "t = " << time;
+    }
+}
+
 } // namespace
 
 // Water at rest, H = 0.2 m, dp = H/20, for 3 s: pressure against rho g (eta - z) with eta the
@@ -107,35 +123,15 @@ TEST(SolverVerification, HydrostaticTankStaysAtRest)
 // maximum 1.25e-5 m/s.
 TEST(SolverVerification, PoiseuilleStartUpFlow)
 {
-    TutorialCase tutorial("verification/poiseuille");
-    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
-    for (const char* name : {"0.0225", "0.045", "0.1125", "0.225", "1"})
-    {
-        scalar t = 0;
-        const ParticleSet particles = readTime(tutorial, name, &t);
-        const scalar error = maxVelocityError(
-            particles, [t](scalar z) { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
-        std::printf("Poiseuille t = %s s: L-inf error %.3e of the steady maximum\n", name,
-                    error / 1.25e-5);
-        EXPECT_LE(error, 0.02 * 1.25e-5) << "t = " << name;
-    }
+    checkStartUpFlow("verification/poiseuille", [](scalar z, scalar t)
+                     { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
 }
 
 TEST(SolverVerification, CouetteStartUpFlow)
 {
-    TutorialCase tutorial("verification/couette");
-    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
-    for (const char* name : {"0.0225", "0.045", "0.1125", "0.225", "1"})
-    {
-        scalar t = 0;
-        const ParticleSet particles = readTime(tutorial, name, &t);
-        const scalar error = maxVelocityError(
-            particles, [t](scalar z)
-            { return couetteStartupVelocity(std::clamp(z, 0.0, 1e-3), t, 1.25e-5, 1e-6, 1e-3); });
-        std::printf("Couette t = %s s: L-inf error %.3e of the plate speed\n", name,
-                    error / 1.25e-5);
-        EXPECT_LE(error, 0.02 * 1.25e-5) << "t = " << name;
-    }
+    checkStartUpFlow(
+        "verification/couette", [](scalar z, scalar t)
+        { return couetteStartupVelocity(std::clamp(z, 0.0, 1e-3), t, 1.25e-5, 1e-6, 1e-3); });
 }
 
 // The Poiseuille error at t = 0.1125 s must fall with dp over 10, 20 and 40 particles across.
