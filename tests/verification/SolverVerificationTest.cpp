@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 using namespace ISPH;
 using ISPH::testing::TutorialCase;
@@ -206,35 +208,71 @@ TEST(SolverVerification, TaylorGreenEnergyDecay)
     EXPECT_NEAR(rate, exact, 0.02 * exact);
 }
 
-// Dam break (a = 0.146 m, dp = a/20): surge front x/a against Martin & Moyce (1952) within
-// 10% for t sqrt(2g/a) <= 2.5, and a stable run through the impact up to t = 1.5 s.
-// DISABLED: the run blows up at t = 0.20 s (mirror particles on; 0.38 s with them off) and
-// the front runs 10-13% ahead of the measurements at T = 0.8-1.2; see the closing note.
-TEST(SolverVerification, DISABLED_DamBreakSurgeFront)
+/// Front x/a of the dam break, every written time with its T = t sqrt(2 g / a).
+std::vector<std::pair<scalar, scalar>> surgeFront(const TutorialCase& tutorial, scalar a)
 {
-    TutorialCase tutorial("verification/damBreak");
-    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
-    const scalar a = 0.146;
+    std::vector<std::pair<scalar, scalar>> front;
     for (const auto& folder : tutorial.times())
     {
         scalar t = 0;
         const ParticleSet particles = readTime(tutorial, folder.name, &t);
-        const scalar T = t * std::sqrt(2 * 9.81 / a);
-        if (T < 0.832 || T > 2.5)
-        {
-            continue;
-        }
-        scalar front = 0;
+        scalar x = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
             if (particles.kind[i] == ParticleKind::fluid)
             {
-                front = std::max(front, particles.x[i]);
+                x = std::max(x, particles.x[i]);
             }
         }
-        const scalar measured = martinMoyceSurgeFront(T);
-        EXPECT_NEAR(front / a, measured, 0.1 * measured) << "T = " << T;
+        front.emplace_back(t * std::sqrt(2 * 9.81 / a), x / a);
     }
-    EXPECT_FALSE(tutorial.times().empty());
+    return front;
+}
+
+// Dam break (a = 0.146 m, dp = a/20): the run stays stable through the impact on the far wall
+// up to t = 1.5 s, with every fluid particle inside the tank [0, 4a] x [0, 6a].
+TEST(SolverVerification, DamBreakStableThroughImpact)
+{
+    TutorialCase tutorial("verification/damBreak");
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
+    ASSERT_FALSE(tutorial.times().empty());
     EXPECT_NEAR(tutorial.times().back().value, 1.5, 1e-9);
+    const ParticleSet particles = readTime(tutorial, "1.5");
+    int outside = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid &&
+            (particles.x[i] < 0 || particles.x[i] > 0.584 || particles.z[i] < 0 ||
+             particles.z[i] > 0.876))
+        {
+            ++outside;
+        }
+    }
+    EXPECT_EQ(outside, 0);
+    for (const auto& [T, Z] : surgeFront(tutorial, 0.146))
+    {
+        if (T >= 0.832 && T <= 2.5)
+        {
+            std::printf("dam break T = %.3f: front %.3f, Martin & Moyce %.3f (%+.1f%%)\n", T, Z,
+                        martinMoyceSurgeFront(T), 100 * (Z / martinMoyceSurgeFront(T) - 1));
+        }
+    }
+}
+
+// The surge front x/a against Martin & Moyce (1952) within 10% for 0.832 <= T <= 2.5.
+// DISABLED: the computed front runs ahead of the measurements by up to 12.4% near T = 1.2
+// (8-10% elsewhere; 13% at dp = a/40); see the closing note.
+TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
+{
+    TutorialCase tutorial("verification/damBreak");
+    tutorial.set("system/controlDict", "endTime", "0.22");
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
+    for (const auto& [T, Z] : surgeFront(tutorial, 0.146))
+    {
+        if (T >= 0.832 && T <= 2.5)
+        {
+            const scalar measured = martinMoyceSurgeFront(T);
+            EXPECT_NEAR(Z, measured, 0.1 * measured) << "T = " << T;
+        }
+    }
 }

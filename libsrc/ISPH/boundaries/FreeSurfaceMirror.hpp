@@ -6,8 +6,9 @@
 // through the surface plane of the nearest free-surface particle s (the plane through r_s
 // with its outward normal n_s), carrying the antisymmetric pressure P_j' = -P_j, so that
 // P = 0 holds on the surface and a linear pressure (hydrostatics) is continued exactly. Only
-// images of particles below the plane that land inside the support of i count (surface
-// particles themselves lie on the surface and are not imaged). The Poisson row
+// images of particles below the plane that land inside the support of i, and not behind the
+// surface of the nearest wall, count (surface particles themselves lie on the surface and are
+// not imaged). The Poisson row
 // (eqs. 17, 19) and the pressure gradient (eq. 18) of i then see a complete support.
 
 #include "ISPH/neighbours/NeighbourList.hpp"
@@ -55,6 +56,16 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
     const scalar az = onSurface ? 0.0 : list.dz[nearest];
     const scalar support = list.kernel().supportRadius();
     const scalar scale = list.gradientScale();
+    // The nearest wall of i: images behind its surface would double the wall's own Neumann
+    // ghosts (a thin layer on a floor, a contact line).
+    int wall = -1;
+    for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+    {
+        if (particles.kind[list.neighbour[k]] != ParticleKind::fluid && (wall < 0 || list.r[k] < list.r[wall]))
+        {
+            wall = k;
+        }
+    }
     auto image = [&](std::size_t j, scalar rijX, scalar rijZ)
     {
         // b = r_j - r_s, its signed distance h from the plane, r_i - r_j' = r_ij + 2 h n.
@@ -69,6 +80,17 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
         if (d >= support || d <= 0)
         {
             return;
+        }
+        if (wall >= 0)
+        {
+            const int b = list.neighbour[wall];
+            // r_j' - r_b = (r_i - r_b) - (r_i - r_j'); behind the wall surface if negative.
+            const scalar behind = (list.dx[wall] - ex) * particles.wallNormalX[b] +
+                                  (list.dz[wall] - ez) * particles.wallNormalZ[b] - particles.wallDistance[b];
+            if (behind < 0)
+            {
+                return;
+            }
         }
         scalar W, dWdr;
         list.kernel().evaluate(d, W, dWdr);

@@ -123,6 +123,18 @@ void ParticleShifting::apply(const NeighbourList& list, ParticleSet& particles, 
                              scalar dt) const
 {
     const auto n = static_cast<long>(particles.size());
+    // D = A h U dt with U the largest fluid speed (Xu et al. 2009): a local speed would leave
+    // slow regions, where clusters form, unshifted.
+    scalar speed2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : speed2)
+    for (long i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            speed2 = std::max(speed2, particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
+        }
+    }
+    const scalar D = coefficient_ * h_ * std::sqrt(speed2) * dt;
     // Concentration gradient, and the surface normal from it (into ax/az for the surface
     // particles: the outward normal).
 #pragma omp parallel for schedule(static)
@@ -146,9 +158,6 @@ void ParticleShifting::apply(const NeighbourList& list, ParticleSet& particles, 
             gradX += c * list.dx[k];
             gradZ += c * list.dz[k];
         }
-        const scalar speed =
-            std::sqrt(particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
-        const scalar D = coefficient_ * h_ * speed * dt;
         fields.shiftX[i] = -D * gradX;
         fields.shiftZ[i] = -D * gradZ;
         const scalar g = std::sqrt(gradX * gradX + gradZ * gradZ);

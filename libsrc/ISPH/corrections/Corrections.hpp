@@ -44,8 +44,8 @@ private:
     scalar distance_;
 };
 
-/// Fickian particle shifting (Lind et al. 2012, with Skillen et al.'s 2013 velocity-scaled
-/// coefficient): dr_i = -D grad C_i with D = A h |u_i| dt and
+/// Fickian particle shifting (Lind et al. 2012, with the velocity-scaled coefficient of Xu et
+/// al. 2009): dr_i = -D grad C_i with D = A h U_max dt (U_max the largest fluid speed) and
 ///   grad C_i = sum_j V_j (1 + 0.2 (W_ij / W(dp))^4) grad_i W_ij ,
 /// limited to maxShift * dp. At the free surface (and next to it) only the component
 /// tangential to the surface is kept (normal n = -grad C / |grad C| of the surface particle).

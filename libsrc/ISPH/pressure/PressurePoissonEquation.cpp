@@ -253,15 +253,34 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
         const scalar curvature = surface ? fields.curvature[i] : 1.0;
         const scalar sigmaI = fields.sigma[i];
         const scalar rhoI = particles.rho[i];
+        // The Neumann ghosts continue the hydrostatic column along a wall (g . t); a surface
+        // particle with no fluid below it (a film or a drop running along the wall) has no
+        // column, and with it would not fall.
+        vector wallGravity = g;
+        if (surface)
+        {
+            const scalar gMag = std::max(mag(g), 1e-300);
+            bool column = false;
+            for (int k = list.start[i]; k < list.start[i + 1] && !column; ++k)
+            {
+                // r_j - r_i = -(dx, dz); deeper along g by more than half a particle spacing.
+                column = particles.kind[list.neighbour[k]] == ParticleKind::fluid &&
+                         -(list.dx[k] * g.x + list.dz[k] * g.z) / gMag > 0.5 * list.r[k];
+            }
+            wallGravity = column ? g : vector{};
+        }
         scalar gx = 0;
         scalar gz = 0;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
             const int j = list.neighbour[k];
             const bool boundary = particles.kind[j] != ParticleKind::fluid;
-            const scalar pj = boundary ? pressure[i] - neumannPressureDifference(list, particles, u,
-                                                                                 w, dt, g, i, k)
-                                       : pressure[j];
+            // On the surface the wall carries no hydrostatic column (g left out): an isolated
+            // particle running along a wall must still fall.
+            const scalar pj = boundary
+                                  ? pressure[i] - neumannPressureDifference(list, particles, u, w,
+                                                                            dt, wallGravity, i, k)
+                                  : pressure[j];
             const scalar rhoJ = boundary ? rhoI : particles.rho[j];
             // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16).
             const scalar average = (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ);

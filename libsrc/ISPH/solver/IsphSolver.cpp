@@ -57,6 +57,10 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         freeSurface_.emplace(solution.subDict("freeSurface"), sigma0_);
         fields_.mirrorParticles =
             solution.subDict("freeSurface").getOrDefault<bool>("mirrorParticles", true);
+        // Water at a free surface cannot sustain tension: a negative solution of the Poisson
+        // equation (a wall sucking at fluid that leaves it) is cut to zero.
+        clampNegativePressure_ =
+            solution.subDict("freeSurface").getOrDefault<bool>("clampNegativePressure", true);
     }
     const Dictionary& incompressibility = solution.subDictOrEmpty("incompressibility");
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
@@ -216,6 +220,13 @@ void IsphSolver::projection(scalar dt)
     {
         auto timer = report_.time(Stage::ppeSolve);
         result = ppe_->solve(particles_.p);
+        if (clampNegativePressure_)
+        {
+            for (auto& value : particles_.p)
+            {
+                value = std::max(value, 0.0);
+            }
+        }
     }
     lastIterations_ = result.iterations;
     lastResidual_ = result.residual;
@@ -270,6 +281,13 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
             auto timer = report_.time(Stage::ppeSolve);
             std::fill(fields_.dp.begin(), fields_.dp.end(), 0.0);
             const auto result = ppe_->solve(fields_.dp);
+            if (clampNegativePressure_)
+            {
+                for (std::size_t i = 0; i < fields_.dp.size(); ++i)
+                {
+                    fields_.dp[i] = std::max(fields_.dp[i], -particles_.p[i]);
+                }
+            }
             lastIterations_ += result.iterations;
         }
         auto timer = report_.time(Stage::corrector);

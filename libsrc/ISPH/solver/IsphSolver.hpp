@@ -78,6 +78,7 @@ private:
     TimeStepControl timeStep_;
     RunReport report_;
     bool viscous_ = false;
+    bool clampNegativePressure_ = false;
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;
