@@ -276,3 +276,82 @@ TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
         }
     }
 }
+
+namespace
+{
+/// Largest difference of positions and velocities between two states, matched by id.
+std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const ParticleSet& b)
+{
+    std::vector<std::size_t> ofId(a.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        ofId[static_cast<std::size_t>(b.id[i])] = i;
+    }
+    scalar position = 0, velocity = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const std::size_t j = ofId[static_cast<std::size_t>(a.id[i])];
+        position = std::max({position, std::abs(a.x[i] - b.x[j]), std::abs(a.z[i] - b.z[j])});
+        velocity = std::max({velocity, std::abs(a.u[i] - b.u[j]), std::abs(a.w[i] - b.w[j])});
+    }
+    return {position, velocity};
+}
+} // namespace
+
+// SIGINT stops the run cleanly: exit status 0, the current state written as a time folder,
+// and `startFrom latestTime` continues it to the same state as an uninterrupted run (positions
+// within 1e-9 m, velocities within 1e-9 m/s).
+TEST(SolverVerification, InterruptAndRestartGiveTheUninterruptedResult)
+{
+    // Both runs write only at the end, so that both take the same time steps.
+    TutorialCase uninterrupted("verification/taylorGreen");
+    uninterrupted.set("system/controlDict", "endTime", "1");
+    uninterrupted.set("system/controlDict", "writeInterval", "1");
+    ASSERT_NO_FATAL_FAILURE(runCase(uninterrupted));
+
+    TutorialCase interrupted("verification/taylorGreen");
+    interrupted.set("system/controlDict", "endTime", "1");
+    interrupted.set("system/controlDict", "writeInterval", "1");
+    ASSERT_EQ(interrupted.run("blockParticles"), 0);
+    const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/ispHMudFoam -case " +
+                                interrupted.path() + " > " + interrupted.path("log.ispHMudFoam") +
+                                " 2>&1 & pid=$!; sleep 2; kill -INT $pid; wait $pid";
+    ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << interrupted.log("ispHMudFoam");
+    EXPECT_NE(interrupted.log("ispHMudFoam").find("Stopped by signal"), std::string::npos)
+        << interrupted.log("ispHMudFoam");
+    const auto times = interrupted.times();
+    ASSERT_GE(times.size(), 2u) << "no time folder written at the interrupt";
+    const scalar stoppedAt = times.back().value;
+    ASSERT_GT(stoppedAt, 0);
+    ASSERT_LT(stoppedAt, 1.0) << "the run ended before it was interrupted";
+    readTime(interrupted, times.back().name); // the interrupted state reads back
+
+    ASSERT_EQ(interrupted.run("ispHMudFoam"), 0) << interrupted.log("ispHMudFoam");
+    const auto [position, velocity] =
+        stateDifference(readTime(uninterrupted, "1"), readTime(interrupted, "1"));
+    std::printf("interrupted at t = %g s; restart differs by %.2e m, %.2e m/s\n", stoppedAt,
+                position, velocity);
+    EXPECT_LE(position, 1e-9);
+    EXPECT_LE(velocity, 1e-9);
+}
+
+// A run that blows up (dam break with a fixed step of 0.01 s, ten times eq. 11's) exits
+// non-zero with a diagnosis naming the particle, and the time folders written before it
+// stay readable.
+TEST(SolverVerification, BlowUpStopsWithADiagnosis)
+{
+    TutorialCase tutorial("verification/damBreak");
+    tutorial.set("system/controlDict", "adjustTimeStep", "no");
+    tutorial.set("system/controlDict", "deltaT", "0.01");
+    tutorial.set("system/controlDict", "writeInterval", "0.05");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0);
+    EXPECT_NE(tutorial.run("ispHMudFoam"), 0);
+    const std::string log = tutorial.log("ispHMudFoam");
+    EXPECT_NE(log.find("the run blew up at time"), std::string::npos) << log;
+    EXPECT_NE(log.find("fluid particle"), std::string::npos) << log;
+    for (const auto& folder : tutorial.times())
+    {
+        EXPECT_NO_THROW(readTime(tutorial, folder.name)) << folder.name;
+    }
+    EXPECT_LT(tutorial.times().back().value, 1.5);
+}
