@@ -48,6 +48,8 @@ public:
     virtual word type() const = 0;
 
     scalar tolerance() const { return tolerance_; }
+    /// Changes the stopping tolerance of later solves (e.g. looser for correction sweeps).
+    void setTolerance(scalar tolerance) { tolerance_ = tolerance; }
     int maxIter() const { return maxIter_; }
 
     /// The settings every solver has, for the models' factories.

@@ -215,8 +215,14 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
     }
 }
 
-PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure)
+PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure,
+                                                          scalar tolerance)
 {
+    const scalar own = solver_->tolerance();
+    if (tolerance > 0)
+    {
+        solver_->setTolerance(tolerance);
+    }
     x_.resize(rows_);
     for (int row = 0; row < rows_; ++row)
     {
@@ -224,6 +230,7 @@ PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& p
     }
     // The mirror terms make the rows next to the free surface slightly non-symmetric.
     const auto result = solver_->solve(matrix_, rhs_, x_, !dirichlet_);
+    solver_->setTolerance(own);
     const scalar mean = singular_ && rows_ > 0 ? x_.mean() : 0.0;
     for (int row = 0; row < rows_; ++row)
     {

@@ -50,7 +50,8 @@ public:
     /// Solves, starting from `pressure` (warm start) and writing the solution back into it
     /// for the unknown particles; free-surface particles get 0, boundary particles are left
     /// alone.
-    PoissonSolver::SolveResult solve(std::vector<scalar>& pressure);
+    /// `tolerance` > 0 replaces the solver's own for this solve.
+    PoissonSolver::SolveResult solve(std::vector<scalar>& pressure, scalar tolerance = 0);
 
     std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
     /// RMS of the divergence of the last setSource (1/s).

@@ -65,6 +65,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     const Dictionary& incompressibility = solution.subDictOrEmpty("incompressibility");
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
+    correctorSolverTolerance_ = incompressibility.getOrDefault<scalar>("solverTolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
     {
         incompressibility.error("nCorrectors", "must be between 0 and 20");
@@ -280,7 +281,7 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
         {
             auto timer = report_.time(Stage::ppeSolve);
             std::fill(fields_.dp.begin(), fields_.dp.end(), 0.0);
-            const auto result = ppe_->solve(fields_.dp);
+            const auto result = ppe_->solve(fields_.dp, correctorSolverTolerance_);
             if (clampNegativePressure_)
             {
                 for (std::size_t i = 0; i < fields_.dp.size(); ++i)

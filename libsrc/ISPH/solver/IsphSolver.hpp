@@ -82,6 +82,7 @@ private:
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;
+    scalar correctorSolverTolerance_ = 0;
     int reorderInterval_ = 20;
     scalar wallDistance_ = 0.25;
     int maxFailedSolves_ = 5;
