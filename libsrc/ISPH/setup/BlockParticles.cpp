@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -399,36 +400,61 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
     {
         return;
     }
-    // Hydrostatic pressure by columns of the lattice: the weight of the fluid above a particle
-    // plus half its own cell, p_i = |g_z| (sum_above rho_j dp + rho_i dp / 2).
+    // Hydrostatic pressure: the weight of the fluid rows above a particle plus half its own
+    // cell, p_i = |g_z| (sum_rows_above rho_row dp + rho_i dp / 2). A row counts where it has
+    // fluid within dp horizontally; its density is the tent-weighted (1 - |dx|/dp) mean of those
+    // particles, so that square and staggered lattices (and layers of different density) give
+    // the layered value. Boundary particles below the fluid continue with their own density.
     const scalar gz = std::abs(g_.z);
-    std::map<long, std::vector<std::size_t>> columns;
+    std::vector<std::size_t> fluid;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        columns[std::lround(2 * particles.x[i] / dp_)].push_back(i);
-    }
-    for (auto& item : columns)
-    {
-        auto& column = item.second;
-        std::sort(column.begin(), column.end(),
-                  [&](std::size_t a, std::size_t b) { return particles.z[a] > particles.z[b]; });
-        scalar above = 0;
-        scalar lowestFluidBottom = 0;
-        bool fluidSeen = false;
-        for (std::size_t i : column)
+        if (particles.kind[i] == ParticleKind::fluid)
         {
-            if (particles.kind[i] == ParticleKind::fluid)
+            fluid.push_back(i);
+        }
+    }
+    std::sort(fluid.begin(), fluid.end(),
+              [&](std::size_t a, std::size_t b) { return particles.x[a] < particles.x[b]; });
+    std::map<long, std::pair<scalar, scalar>> rows;          // row -> (sum w rho, sum w)
+    scalar lowestFluid = std::numeric_limits<scalar>::max(); // rows lie at whole dp above it
+    for (std::size_t j : fluid)
+    {
+        lowestFluid = std::min(lowestFluid, particles.z[j]);
+    }
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        rows.clear();
+        const auto first =
+            std::lower_bound(fluid.begin(), fluid.end(), particles.x[i] - dp_,
+                             [&](std::size_t j, scalar x) { return particles.x[j] < x; });
+        scalar lowestFluidBottom = std::numeric_limits<scalar>::max();
+        for (auto it = first; it != fluid.end() && particles.x[*it] < particles.x[i] + dp_; ++it)
+        {
+            const std::size_t j = *it;
+            const scalar weight = 1 - std::abs(particles.x[j] - particles.x[i]) / dp_;
+            if (weight <= 0 || particles.z[j] <= particles.z[i] + 0.25 * dp_)
             {
-                particles.p[i] = gz * (above + 0.5 * particles.rho[i] * dp_);
-                above += particles.rho[i] * dp_;
-                lowestFluidBottom = particles.z[i] - 0.5 * dp_;
-                fluidSeen = true;
+                continue;
             }
-            else if (fluidSeen)
-            {
-                particles.p[i] =
-                    gz * (above + particles.rho[i] * (lowestFluidBottom - particles.z[i]));
-            }
+            auto& row = rows[std::lround((particles.z[j] - lowestFluid) / dp_)];
+            row.first += weight * particles.rho[j];
+            row.second += weight;
+            lowestFluidBottom = std::min(lowestFluidBottom, particles.z[j] - 0.5 * dp_);
+        }
+        scalar above = 0;
+        for (const auto& row : rows)
+        {
+            above += row.second.first / row.second.second * dp_;
+        }
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            particles.p[i] = gz * (above + 0.5 * particles.rho[i] * dp_);
+        }
+        else if (!rows.empty())
+        {
+            particles.p[i] =
+                gz * (above + particles.rho[i] * std::max(0.0, lowestFluidBottom - particles.z[i]));
         }
     }
 }

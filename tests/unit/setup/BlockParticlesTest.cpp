@@ -510,10 +510,8 @@ TEST(BlockParticles, HydrostaticPressureOfTwoLayers)
 }
 
 // Staggered lattice, 0.2 m of water, g = 10: p = rho g (0.2 - z) at every fluid particle to
-// 1e-9 relative. Disabled: the hydrostatic sweep works on columns of x = const, which on a
-// staggered lattice hold every other row only, so it gives about half the pressure (950 Pa
-// instead of 1950 Pa at the bottom row).
-TEST(BlockParticles, DISABLED_HydrostaticPressureOnAStaggeredLattice)
+// 1e-9 relative (rows whose particles are shifted by dp/2 still count whole).
+TEST(BlockParticles, HydrostaticPressureOnAStaggeredLattice)
 {
     const auto result =
         generate("dp 0.01;\nlattice staggered;\n"
