@@ -355,3 +355,22 @@ TEST(SolverVerification, BlowUpStopsWithADiagnosis)
     }
     EXPECT_LT(tutorial.times().back().value, 1.5);
 }
+
+// What a user sees: progress lines (simulated time, dt, PPE iterations and residual, % done,
+// ETA) and the run summary with particles, steps, particle-steps/s and the stage table.
+TEST(SolverVerification, LogShowsProgressAndRunSummary)
+{
+    TutorialCase tutorial("verification/taylorGreen");
+    tutorial.set("system/controlDict", "endTime", "0.02");
+    tutorial.set("system/controlDict", "progressInterval", "0");
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
+    const std::string log = tutorial.log("ispHMudFoam");
+    for (const char* expected :
+         {"Time = 0.002 ", "dt = 2.000e-03", "PPE ", " it, res ", "%  ETA", "Run summary",
+          "particles            = 2500", "steps                = 10", "particle-steps/s = ",
+          "neighbours", "PPE assembly", "PPE solve", "corrector", "output", "Wrote time 0.02"})
+    {
+        EXPECT_NE(log.find(expected), std::string::npos) << "missing '" << expected << "' in\n"
+                                                         << log;
+    }
+}
