@@ -158,8 +158,12 @@ TEST(SolverVerification, PoiseuilleConvergesWithResolution)
         const scalar error = maxVelocityError(
             particles, [t](scalar z) { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
         errors[n++] = error;
-        std::printf("Poiseuille, %d across: L-inf error %.3e of the steady maximum\n", across,
-                    error / 1.25e-5);
+        // Error against cost: the solver's own wall time from its run summary.
+        const std::string log = tutorial.log("ispHMudFoam");
+        const auto at = log.find("wall time            = ");
+        const double wall = at == std::string::npos ? 0.0 : std::atof(log.c_str() + at + 23);
+        std::printf("Poiseuille, %d across: L-inf error %.3e of the steady maximum in %.2f s\n",
+                    across, error / 1.25e-5, wall);
         if (previous > 0)
         {
             EXPECT_LT(error, previous) << across << " particles across";
