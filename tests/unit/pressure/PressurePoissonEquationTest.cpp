@@ -1,0 +1,126 @@
+// The assembled pressure Poisson equation (eqs. 9-10 with the Neumann wall ghosts and the
+// free-surface mirror particles) on water at rest in a tank: the hydrostatic pressure must
+// satisfy every row, which is what makes the state at rest a fixed point of the solver.
+
+#include "ISPH/pressure/PressurePoissonEquation.hpp"
+#include "ISPH/boundaries/FreeSurface.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/kernels/Kernel.hpp"
+#include "ISPH/neighbours/NeighbourList.hpp"
+#include "ISPH/particles/Phases.hpp"
+#include "ISPH/setup/BlockParticles.hpp"
+#include "ISPH/sph/InterParticleAverage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ISPH;
+
+namespace
+{
+
+struct TankAtRest
+{
+    Dictionary transport = Dictionary::readString("phases (water); water { rho 1000; nu 1e-6; }",
+                                                  "constant/transportProperties");
+    Dictionary blocks = Dictionary::readString(
+        "dp 0.01; fluid { water { type box; min (0 0); max (0.4 0.2); phase water; } }"
+        "walls { tank { type tank; min (0 0); max (0.4 0.3); } }",
+        "system/blockParticlesDict");
+    Dictionary kernelDict =
+        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel");
+    Dictionary surfaceDict = Dictionary::readString("densityRatio 0.95;", "freeSurface");
+    Dictionary solverDict = Dictionary::readString("solver BiCGSTAB; tolerance 1e-10;", "pressure");
+};
+
+} // namespace
+
+// Residual of the hydrostatic pressure rho g (z_s - z) (z_s: the free-surface row, where P = 0)
+// relative to the row's diagonal times rho g dp: below 1e-6 in every row more than 2h from the
+// side walls (walls, surface and mirrors are exact there), below 1e-2 at the contact lines;
+// the solved pressure within 5e-4 rho g H everywhere.
+TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
+{
+    TankAtRest setup;
+    const Phases phases(setup.transport);
+    const vector g{0, -9.81};
+    BlockParticles builder(setup.blocks, phases, g);
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const auto kernel = Kernel::New(setup.kernelDict, domain.dp);
+    const KernelTable table(*kernel);
+    const scalar sigma0 = latticeNumberDensity(table, domain.dp);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.mass[i] = 1000 / sigma0;
+    }
+    NeighbourList list(domain, table);
+    list.setGradientScale(1 / latticeGradientMoment(table, domain.dp, sigma0));
+    list.build(particles);
+
+    const scalar dt = 1e-3;
+    FlowFields fields;
+    fields.resize(particles.size());
+    fields.mirrorParticles = true;
+    computeNumberDensity(list, table, sigma0, particles, fields.sigma);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        fields.mu[i] = 1e-3;
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            particles.w[i] = g.z * dt; // u* = u^n + g dt from rest
+        }
+    }
+    const FreeSurface surface(setup.surfaceDict, sigma0);
+    const std::size_t flagged = surface.detect(list, particles, fields.sigma, fields.freeSurface,
+                                               fields.surfaceNormalX, fields.surfaceNormalZ);
+    EXPECT_EQ(flagged, 40u); // the top row
+    surface.completeSupport(list, particles, fields);
+
+    PressurePoissonEquation ppe(setup.solverDict);
+    ppe.assemble(list, particles, fields);
+    ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
+    const scalar surfaceLevel = 0.195;
+    Eigen::VectorXd hydrostatic(ppe.matrix().rows());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (ppe.rowOf()[i] >= 0)
+        {
+            hydrostatic[ppe.rowOf()[i]] = 1000 * 9.81 * (surfaceLevel - particles.z[i]);
+        }
+    }
+    const Eigen::VectorXd residual = ppe.matrix() * hydrostatic - ppe.rhs();
+    scalar interior = 0, contact = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const int row = ppe.rowOf()[i];
+        if (row < 0)
+        {
+            continue;
+        }
+        const scalar relative =
+            std::abs(residual[row]) / (ppe.matrix().coeff(row, row) * 1000 * 9.81 * domain.dp);
+        const bool nearSide =
+            particles.x[i] < 2 * kernel->h() || particles.x[i] > 0.4 - 2 * kernel->h();
+        scalar& worst = nearSide ? contact : interior;
+        worst = std::max(worst, relative);
+    }
+    EXPECT_LT(interior, 1e-6);
+    EXPECT_LT(contact, 1e-2);
+
+    // And the solver returns it.
+    std::vector<scalar> pressure(particles.size(), 0.0);
+    const auto result = ppe.solve(pressure);
+    EXPECT_TRUE(result.converged);
+    scalar error = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            error = std::max(error,
+                             std::abs(pressure[i] - 1000 * 9.81 * (surfaceLevel - particles.z[i])));
+        }
+    }
+    EXPECT_LT(error, 5e-4 * 1000 * 9.81 * 0.2);
+}
