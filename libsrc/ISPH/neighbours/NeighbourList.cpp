@@ -98,11 +98,10 @@ void NeighbourList::forEachCandidate(std::size_t i, const ParticleSet& particles
     }
 }
 
-void NeighbourList::build(const ParticleSet& particles)
+void NeighbourList::sortByCell(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
     const std::size_t nCells = static_cast<std::size_t>(cellsX_) * cellsZ_;
-
     // Counting sort of the particles by cell.
     cellOf_.resize(n);
     sorted_.resize(n);
@@ -122,6 +121,12 @@ void NeighbourList::build(const ParticleSet& particles)
         const int c = cellOf_[i];
         sorted_[cellStart_[c] + count_[c]++] = i;
     }
+}
+
+void NeighbourList::build(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    sortByCell(particles);
 
     // Pass 1: neighbours per particle.
     start.resize(n + 1);

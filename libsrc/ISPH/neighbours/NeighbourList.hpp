@@ -50,8 +50,11 @@ public:
         }
     }
 
-    /// Particle indices sorted by cell: reordering the particles by it keeps neighbours
-    /// close in memory.
+    /// Bins the particles by cell (the counting sort of build(), without the pairs).
+    void sortByCell(const ParticleSet& particles);
+
+    /// Particle indices sorted by cell (after build() or sortByCell()): reordering the
+    /// particles by it keeps neighbours close in memory.
     const std::vector<std::size_t>& cellOrder() const { return sorted_; }
 
     // Compressed rows: the pairs of particle i are start[i] .. start[i+1]-1.

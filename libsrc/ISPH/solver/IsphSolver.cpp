@@ -331,7 +331,7 @@ void IsphSolver::step(scalar dt)
     if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0)
     {
         auto timer = report_.time(Stage::neighbours);
-        neighbours_->build(particles_);
+        neighbours_->sortByCell(particles_);
         particles_.reorder(neighbours_->cellOrder());
     }
     {
