@@ -61,7 +61,8 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
     int wall = -1;
     for (int k = list.start[i]; k < list.start[i + 1]; ++k)
     {
-        if (particles.kind[list.neighbour[k]] != ParticleKind::fluid && (wall < 0 || list.r[k] < list.r[wall]))
+        if (particles.kind[list.neighbour[k]] != ParticleKind::fluid &&
+            (wall < 0 || list.r[k] < list.r[wall]))
         {
             wall = k;
         }
@@ -86,7 +87,8 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
             const int b = list.neighbour[wall];
             // r_j' - r_b = (r_i - r_b) - (r_i - r_j'); behind the wall surface if negative.
             const scalar behind = (list.dx[wall] - ex) * particles.wallNormalX[b] +
-                                  (list.dz[wall] - ez) * particles.wallNormalZ[b] - particles.wallDistance[b];
+                                  (list.dz[wall] - ez) * particles.wallNormalZ[b] -
+                                  particles.wallDistance[b];
             if (behind < 0)
             {
                 return;

@@ -131,7 +131,8 @@ void ParticleShifting::apply(const NeighbourList& list, ParticleSet& particles, 
     {
         if (particles.kind[i] == ParticleKind::fluid)
         {
-            speed2 = std::max(speed2, particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
+            speed2 =
+                std::max(speed2, particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
         }
     }
     const scalar D = coefficient_ * h_ * std::sqrt(speed2) * dt;
