@@ -38,7 +38,9 @@ BiCGSTABSolver::BiCGSTABSolver(scalar tolerance, int maxIter, const word& precon
     }
     else if (preconditioner == "ILUT")
     {
-        solver_.emplace<ILUT>();
+        auto& ilut = solver_.emplace<ILUT>();
+        ilut.preconditioner().setDroptol(1e-3);
+        ilut.preconditioner().setFillfactor(1);
     }
     else
     {
@@ -53,7 +55,10 @@ PoissonSolver::SolveResult BiCGSTABSolver::solve(const SparseMatrix& A, const Ei
     checkSystem(type(), A, b, x);
     return std::visit(
         [&](auto& solver)
-        { return krylovSolve(solver, pattern_, type(), tolerance(), maxIter(), A, b, x); },
+        {
+            return krylovSolve(solver, pattern_, type(), tolerance(), maxIter(), A, b, x,
+                               keepPreconditioner_);
+        },
         solver_);
 }
 

@@ -57,7 +57,10 @@ PoissonSolver::SolveResult CGSolver::solve(const SparseMatrix& A, const Eigen::V
     checkSystem(type(), A, b, x);
     return std::visit(
         [&](auto& solver)
-        { return krylovSolve(solver, pattern_, type(), tolerance(), maxIter(), A, b, x); },
+        {
+            return krylovSolve(solver, pattern_, type(), tolerance(), maxIter(), A, b, x,
+                               keepPreconditioner_);
+        },
         solver_);
 }
 

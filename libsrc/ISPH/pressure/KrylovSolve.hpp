@@ -32,18 +32,24 @@ struct MatrixPattern
 
 /// Solves A x = b with `solver` (an Eigen ConjugateGradient or BiCGSTAB), x in: guess, out:
 /// solution; stops at relative residual |b - A x| / |b| <= tolerance or maxIter iterations.
-/// SolveResult::residual is Eigen's estimate of that relative residual.
+/// SolveResult::residual is Eigen's estimate of that relative residual. The preconditioner is
+/// recomputed unless keepPreconditioner is set (same matrix as the last solve).
 template <class EigenSolver>
-PoissonSolver::SolveResult krylovSolve(EigenSolver& solver, MatrixPattern& pattern,
-                                       const word& solverType, scalar tolerance, int maxIter,
-                                       const PoissonSolver::SparseMatrix& A,
-                                       const Eigen::VectorXd& b, Eigen::VectorXd& x)
+PoissonSolver::SolveResult
+krylovSolve(EigenSolver& solver, MatrixPattern& pattern, const word& solverType, scalar tolerance,
+            int maxIter, const PoissonSolver::SparseMatrix& A, const Eigen::VectorXd& b,
+            Eigen::VectorXd& x, bool& keepPreconditioner)
 {
-    if (pattern.update(A))
+    const bool newPattern = pattern.update(A);
+    if (newPattern)
     {
         solver.analyzePattern(A);
     }
-    solver.factorize(A);
+    if (newPattern || !keepPreconditioner)
+    {
+        solver.factorize(A);
+    }
+    keepPreconditioner = false;
     if (solver.info() != Eigen::Success)
     {
         throw FatalError(solverType + ": the preconditioner could not be computed for the " +

@@ -50,6 +50,11 @@ public:
     scalar tolerance() const { return tolerance_; }
     /// Changes the stopping tolerance of later solves (e.g. looser for correction sweeps).
     void setTolerance(scalar tolerance) { tolerance_ = tolerance; }
+
+    /// Tells the solver that the next solve is of the same matrix object with the same values
+    /// as the last one (the correction sweeps): it may keep its preconditioner. Otherwise
+    /// every solve recomputes it.
+    void keepPreconditioner() { keepPreconditioner_ = true; }
     int maxIter() const { return maxIter_; }
 
     /// The settings every solver has, for the models' factories.
@@ -65,6 +70,9 @@ protected:
     /// Checks that A is square and matches b; sets x to zeros if its size is not A's.
     static void checkSystem(const word& solverType, const SparseMatrix& A, const Eigen::VectorXd& b,
                             Eigen::VectorXd& x);
+
+    /// Set by keepPreconditioner() for one solve.
+    bool keepPreconditioner_ = false;
 
 private:
     scalar tolerance_;

@@ -59,6 +59,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
     }
     singular_ = !dirichlet;
     dirichlet_ = dirichlet;
+    solvedSinceAssembly_ = false;
 
     // Pass 1: row lengths (the diagonal plus the unknown neighbours).
     rowLength_.resize(static_cast<std::size_t>(rows_));
@@ -218,6 +219,11 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
 PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure,
                                                           scalar tolerance)
 {
+    if (solvedSinceAssembly_)
+    {
+        solver_->keepPreconditioner(); // the matrix is the one of the last solve
+    }
+    solvedSinceAssembly_ = true;
     const scalar own = solver_->tolerance();
     if (tolerance > 0)
     {

@@ -71,8 +71,9 @@ private:
     std::vector<int> surface_;    // the Dirichlet (free-surface) fluid particles
     std::vector<int> rowLength_;
     int rows_ = 0;
-    bool singular_ = false;  // no Dirichlet node: pressure defined up to a constant
-    bool dirichlet_ = false; // a free surface: mirror terms, the matrix is not symmetric
+    bool singular_ = false;            // no Dirichlet node: pressure defined up to a constant
+    bool dirichlet_ = false;           // a free surface: mirror terms, the matrix is not symmetric
+    bool solvedSinceAssembly_ = false; // later solves of this matrix keep the preconditioner
     scalar divergenceRms_ = 0;
 };
 
