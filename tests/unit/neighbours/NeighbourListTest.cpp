@@ -17,6 +17,17 @@ using namespace ISPH;
 namespace
 {
 
+Domain makeDomain(vector min, vector max, bool periodicX, bool periodicZ)
+{
+    Domain domain;
+    domain.dp = 0.01;
+    domain.min = min;
+    domain.max = max;
+    domain.periodicX = periodicX;
+    domain.periodicZ = periodicZ;
+    return domain;
+}
+
 ParticleSet randomParticles(const Domain& domain, std::size_t n, unsigned seed)
 {
     std::mt19937 random(seed);
@@ -42,6 +53,19 @@ void checkAgainstBruteForce(const Domain& domain, std::size_t n, unsigned seed)
     ASSERT_EQ(list.size(), n);
     const vector size = domain.size();
     const scalar support = kernel->supportRadius();
+    auto minimumImage = [&](std::size_t i, std::size_t j, scalar& dx, scalar& dz)
+    {
+        dx = particles.x[i] - particles.x[j];
+        dz = particles.z[i] - particles.z[j];
+        if (domain.periodicX)
+        {
+            dx -= size.x * std::round(dx / size.x);
+        }
+        if (domain.periodicZ)
+        {
+            dz -= size.z * std::round(dz / size.z);
+        }
+    };
     std::size_t expectedPairs = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -50,16 +74,8 @@ void checkAgainstBruteForce(const Domain& domain, std::size_t n, unsigned seed)
         {
             const int j = list.neighbour[k];
             EXPECT_TRUE(found.insert(j).second) << "pair listed twice";
-            scalar dx = particles.x[i] - particles.x[j];
-            scalar dz = particles.z[i] - particles.z[j];
-            if (domain.periodicX)
-            {
-                dx -= size.x * std::round(dx / size.x);
-            }
-            if (domain.periodicZ)
-            {
-                dz -= size.z * std::round(dz / size.z);
-            }
+            scalar dx, dz;
+            minimumImage(i, static_cast<std::size_t>(j), dx, dz);
             EXPECT_NEAR(list.dx[k], dx, 1e-12);
             EXPECT_NEAR(list.dz[k], dz, 1e-12);
             EXPECT_NEAR(list.r[k], std::hypot(dx, dz), 1e-12);
@@ -67,16 +83,8 @@ void checkAgainstBruteForce(const Domain& domain, std::size_t n, unsigned seed)
         }
         for (std::size_t j = 0; j < n; ++j)
         {
-            scalar dx = particles.x[i] - particles.x[j];
-            scalar dz = particles.z[i] - particles.z[j];
-            if (domain.periodicX)
-            {
-                dx -= size.x * std::round(dx / size.x);
-            }
-            if (domain.periodicZ)
-            {
-                dz -= size.z * std::round(dz / size.z);
-            }
+            scalar dx, dz;
+            minimumImage(i, static_cast<std::size_t>(j), dx, dz);
             if (j != i && std::hypot(dx, dz) < support)
             {
                 ++expectedPairs;
@@ -93,52 +101,29 @@ void checkAgainstBruteForce(const Domain& domain, std::size_t n, unsigned seed)
 // periodic in x and z, and a periodic box only 3 cells wide.
 TEST(NeighbourList, MatchesBruteForceInABox)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {0, 0};
-    domain.max = {0.3, 0.2};
-    checkAgainstBruteForce(domain, 1500, 1);
+    checkAgainstBruteForce(makeDomain({0, 0}, {0.3, 0.2}, false, false), 1500, 1);
 }
 
 TEST(NeighbourList, MatchesBruteForceWithPeriodicX)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {-0.1, 0};
-    domain.max = {0.2, 0.1};
-    domain.periodicX = true;
-    checkAgainstBruteForce(domain, 1000, 2);
+    checkAgainstBruteForce(makeDomain({-0.1, 0}, {0.2, 0.1}, true, false), 1000, 2);
 }
 
 TEST(NeighbourList, MatchesBruteForceWithPeriodicXAndZ)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {0, 0};
-    domain.max = {0.2, 0.2};
-    domain.periodicX = true;
-    domain.periodicZ = true;
-    checkAgainstBruteForce(domain, 1200, 3);
+    checkAgainstBruteForce(makeDomain({0, 0}, {0.2, 0.2}, true, true), 1200, 3);
 }
 
 TEST(NeighbourList, MatchesBruteForceOnANarrowPeriodicStrip)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {0, 0};
-    domain.max = {0.08, 0.3}; // 3 cells of 2h = 0.026 across
-    domain.periodicX = true;
-    checkAgainstBruteForce(domain, 600, 4);
+    // 3 cells of 2h = 0.026 across.
+    checkAgainstBruteForce(makeDomain({0, 0}, {0.08, 0.3}, true, false), 600, 4);
 }
 
 // A periodic length below twice the support radius is refused.
 TEST(NeighbourList, TooShortPeriodicLengthIsAnError)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {0, 0};
-    domain.max = {0.04, 0.3};
-    domain.periodicX = true;
+    const Domain domain = makeDomain({0, 0}, {0.04, 0.3}, true, false);
     const Dictionary dict = Dictionary::readString("type cubicSpline; hOverDp 1.3;", "kernel");
     const auto kernel = Kernel::New(dict, domain.dp);
     const KernelTable table(*kernel);
@@ -148,10 +133,7 @@ TEST(NeighbourList, TooShortPeriodicLengthIsAnError)
 // The cell order is a permutation of the particles.
 TEST(NeighbourList, CellOrderIsAPermutation)
 {
-    Domain domain;
-    domain.dp = 0.01;
-    domain.min = {0, 0};
-    domain.max = {0.3, 0.2};
+    const Domain domain = makeDomain({0, 0}, {0.3, 0.2}, false, false);
     const Dictionary dict = Dictionary::readString("type WendlandC2;", "kernel");
     const auto kernel = Kernel::New(dict, domain.dp);
     const KernelTable table(*kernel);
