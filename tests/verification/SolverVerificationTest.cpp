@@ -264,8 +264,8 @@ TEST(SolverVerification, DamBreakStableThroughImpact)
 }
 
 // The surge front x/a against Martin & Moyce (1952) within 10% for 0.832 <= T <= 2.5.
-// DISABLED: the computed front runs ahead of the measurements by up to 12.4% near T = 1.2
-// (8-10% elsewhere; 13% at dp = a/40); see the closing note.
+// DISABLED: the computed front runs ahead of the measurements by more than 10% for
+// 1.04 <= T <= 1.28 (at most 11.0% at T = 1.16; 7-9.5% elsewhere); see the closing note.
 TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
 {
     TutorialCase tutorial("verification/damBreak");
