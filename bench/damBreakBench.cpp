@@ -3,62 +3,33 @@
 //   damBreakBench [steps]      (default 100 steps; run from anywhere)
 
 #include "ISPH/case/Case.hpp"
-#include "ISPH/io/AtomicFile.hpp"
-#include "ISPH/io/ParticleIO.hpp"
-#include "ISPH/setup/BlockParticles.hpp"
+#include "ISPH/core/Error.hpp"
 #include "ISPH/solver/IsphSolver.hpp"
+#include "TutorialCase.hpp"
 
 #include <omp.h>
 
-#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <regex>
 #include <sstream>
-#include <unistd.h>
 
 using namespace ISPH;
-namespace fs = std::filesystem;
 
 namespace
 {
 
-void setEntry(const fs::path& file, const std::string& keyword, const std::string& value)
-{
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::regex entry("(^|\\n)(\\s*" + keyword + "\\s+)[^;\\n]*;");
-    std::ofstream(file) << std::regex_replace(text.str(), entry, "$01$02" + value + ";");
-}
-
 void runAt(scalar dp, int steps)
 {
-    const fs::path dir = fs::temp_directory_path() / ("isphBench_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials/verification/damBreak";
-    for (const char* sub : {"system", "constant"})
+    ISPH::testing::TutorialCase tutorial("verification/damBreak");
+    tutorial.set("system/blockParticlesDict", "dp", formatScalar(dp));
+    tutorial.set("system/controlDict", "progressInterval", "1e9");
+    if (tutorial.run("blockParticles") != 0)
     {
-        fs::copy(source / sub, dir / sub, fs::copy_options::recursive);
+        throw FatalError(tutorial.log("blockParticles"));
     }
-    setEntry(dir / "system/blockParticlesDict", "dp", formatScalar(dp));
-    setEntry(dir / "system/controlDict", "progressInterval", "1e9");
-    {
-        const Case runCase(dir.string());
-        const Phases phases(runCase.readDict("constant/transportProperties"));
-        const Dictionary dict = runCase.readDict("system/blockParticlesDict");
-        BlockParticles builder(dict, phases, runCase.readGravity());
-        const ParticleSet particles = builder.generate();
-        fs::create_directories(dir / "0");
-        writeParticles((dir / "0/particles.vtp").string(), particles, 0);
-        writeTextAtomically((dir / "constant/domain").string(),
-                            builder.domain().toDictionaryText());
-    }
-    const Case runCase(dir.string());
+    const Case runCase(tutorial.path());
     std::ostringstream log;
     IsphSolver solver(runCase, log);
     const scalar dt = 0.1 * dp / std::sqrt(2 * 9.81 * 0.292); // maxCo 0.1 at the impact speed
@@ -73,7 +44,6 @@ void runAt(scalar dp, int steps)
     std::printf("    PPE solve share: %.1f%%\n", 100 *
                                                      solver.report().stageSeconds(Stage::ppeSolve) /
                                                      solver.report().wallSeconds());
-    fs::remove_all(dir);
 }
 
 } // namespace

@@ -15,6 +15,7 @@ file(GLOB_RECURSE ISPH_VERIFICATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOUR
 if(ISPH_VERIFICATION_TESTS)
     add_executable(verificationTests ${ISPH_VERIFICATION_TESTS})
     target_link_libraries(verificationTests PRIVATE ISPH GTest::gtest GTest::gtest_main)
+    target_include_directories(verificationTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(verificationTests PRIVATE
         ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         ISPH_BINARY_DIR="${CMAKE_BINARY_DIR}")

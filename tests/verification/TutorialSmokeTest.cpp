@@ -5,11 +5,10 @@
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/io/ParticleIO.hpp"
+#include "TutorialCase.hpp"
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,88 +19,11 @@
 #include <string>
 
 using namespace ISPH;
+using ISPH::testing::TutorialCase;
 namespace fs = std::filesystem;
 
 namespace
 {
-
-/// A fresh directory under the system temporary directory, removed with the object.
-class ScratchDirectory
-{
-public:
-    explicit ScratchDirectory(const std::string& name)
-    {
-        static int counter = 0;
-        path_ = fs::temp_directory_path() /
-                ("isphTutorialSmoke_" + name + "_" + std::to_string(::getpid()) + "_" +
-                 std::to_string(counter++));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~ScratchDirectory()
-    {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    ScratchDirectory(const ScratchDirectory&) = delete;
-    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
-bool isTimeName(const std::string& name)
-{
-    return !name.empty() && name.find_first_not_of("0123456789.eE+-") == std::string::npos;
-}
-
-/// Copies tutorials/<tutorial> into `dir/case`, leaving out what a run there left behind
-/// (time folders, logs, particles.pvd, constant/domain). Returns the case directory.
-fs::path copyTutorial(const std::string& tutorial, const ScratchDirectory& dir)
-{
-    const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial;
-    const fs::path target = dir.path() / "case";
-    fs::create_directories(target);
-    for (const auto& item : fs::directory_iterator(source))
-    {
-        const std::string name = item.path().filename().string();
-        if ((item.is_directory() && isTimeName(name)) || name.rfind("log.", 0) == 0 ||
-            name == "particles.pvd" || name.rfind("processor", 0) == 0)
-        {
-            continue;
-        }
-        fs::copy(item.path(), target / name, fs::copy_options::recursive);
-    }
-    fs::remove(target / "constant" / "domain");
-    return target;
-}
-
-std::string readText(const fs::path& path)
-{
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-struct RunResult
-{
-    int exitCode;
-    std::string output; // stdout and stderr together
-};
-
-/// Runs blockParticles with `arguments`, its output captured to dir/log.blockParticles.
-RunResult runBlockParticles(const std::string& arguments, const ScratchDirectory& dir)
-{
-    const fs::path log = dir.path() / "log.blockParticles";
-    const std::string command = "'" + std::string(ISPH_BINARY_DIR) + "/bin/blockParticles' " +
-                                arguments + " > '" + log.string() + "' 2>&1";
-    const int status = std::system(command.c_str());
-    const int exitCode = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return {exitCode, readText(log)};
-}
 
 std::size_t countOf(const ParticleSet& p, ParticleKind kind, int phase = -1)
 {
@@ -122,10 +44,9 @@ std::size_t countOf(const ParticleSet& p, ParticleKind kind, int phase = -1)
 // relative.
 TEST(TutorialSmoke, WaveOverMud)
 {
-    ScratchDirectory dir("waveOverMud");
-    const fs::path caseDir = copyTutorial("waveMud/waveOverMud", dir);
-    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
-    ASSERT_EQ(run.exitCode, 0) << run.output;
+    TutorialCase tutorial("waveMud/waveOverMud");
+    const fs::path caseDir = tutorial.path();
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
 
     scalar time = -1;
     const ParticleSet p = readParticles((caseDir / "0" / "particles.vtp").string(), &time);
@@ -168,11 +89,11 @@ TEST(TutorialSmoke, WaveOverMud)
 // and holds every particle; particles.pvd lists 0/particles.vtp; the log ends with End.
 TEST(TutorialSmoke, HydrostaticTank)
 {
-    ScratchDirectory dir("hydrostaticTank");
-    const fs::path caseDir = copyTutorial("verification/hydrostaticTank", dir);
-    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    EXPECT_NE(run.output.find("\nEnd\n"), std::string::npos) << run.output;
+    TutorialCase tutorial("verification/hydrostaticTank");
+    const fs::path caseDir = tutorial.path();
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    const std::string output = tutorial.log("blockParticles");
+    EXPECT_NE(output.find("\nEnd\n"), std::string::npos) << output;
 
     const ParticleSet p = readParticles((caseDir / "0" / "particles.vtp").string());
     EXPECT_EQ(countOf(p, ParticleKind::fluid), 800u);
@@ -188,7 +109,7 @@ TEST(TutorialSmoke, HydrostaticTank)
         EXPECT_TRUE(domain.contains(p.x[i], p.z[i])) << "(" << p.x[i] << " " << p.z[i] << ")";
     }
 
-    const std::string pvd = readText(caseDir / "particles.pvd");
+    const std::string pvd = tutorial.text("particles.pvd");
     EXPECT_NE(pvd.find("file=\"0/particles.vtp\""), std::string::npos) << pvd;
 }
 
@@ -197,10 +118,10 @@ TEST(TutorialSmoke, HydrostaticTank)
 // constant/domain is written.
 TEST(TutorialSmoke, TypoInBlockParticlesDictIsReported)
 {
-    ScratchDirectory dir("typo");
-    const fs::path caseDir = copyTutorial("verification/hydrostaticTank", dir);
+    TutorialCase tutorial("verification/hydrostaticTank");
+    const fs::path caseDir = tutorial.path();
     const fs::path dictPath = caseDir / "system" / "blockParticlesDict";
-    std::string text = readText(dictPath);
+    std::string text = tutorial.text("system/blockParticlesDict");
     const std::string entry = "dp          0.01;";
     const auto at = text.find(entry);
     ASSERT_NE(at, std::string::npos) << "the tutorial no longer writes '" << entry << "'";
@@ -208,12 +129,12 @@ TEST(TutorialSmoke, TypoInBlockParticlesDictIsReported)
     text.replace(at, entry.size(), "dp          ten;");
     std::ofstream(dictPath) << text;
 
-    const RunResult run = runBlockParticles("-case '" + caseDir.string() + "'", dir);
-    EXPECT_NE(run.exitCode, 0) << run.output;
-    EXPECT_NE(run.output.find("system/blockParticlesDict:" + std::to_string(line) + ":"),
+    EXPECT_NE(tutorial.run("blockParticles"), 0);
+    const std::string output = tutorial.log("blockParticles");
+    EXPECT_NE(output.find("system/blockParticlesDict:" + std::to_string(line) + ":"),
               std::string::npos)
-        << run.output;
-    EXPECT_NE(run.output.find("keyword 'dp'"), std::string::npos) << run.output;
+        << output;
+    EXPECT_NE(output.find("keyword 'dp'"), std::string::npos) << output;
     EXPECT_FALSE(fs::exists(caseDir / "0"));
     EXPECT_FALSE(fs::exists(caseDir / "constant" / "domain"));
 }
@@ -222,12 +143,12 @@ TEST(TutorialSmoke, TypoInBlockParticlesDictIsReported)
 // code naming the option.
 TEST(TutorialSmoke, CommandLine)
 {
-    ScratchDirectory dir("commandLine");
-    const RunResult help = runBlockParticles("-help", dir);
-    EXPECT_EQ(help.exitCode, 0) << help.output;
-    EXPECT_NE(help.output.find("-case"), std::string::npos) << help.output;
+    TutorialCase tutorial("verification/hydrostaticTank");
+    EXPECT_EQ(tutorial.run("blockParticles", "-help"), 0) << tutorial.log("blockParticles");
+    const std::string help = tutorial.log("blockParticles");
+    EXPECT_NE(help.find("-case"), std::string::npos) << help;
 
-    const RunResult unknown = runBlockParticles("-noSuchOption", dir);
-    EXPECT_NE(unknown.exitCode, 0) << unknown.output;
-    EXPECT_NE(unknown.output.find("noSuchOption"), std::string::npos) << unknown.output;
+    EXPECT_NE(tutorial.run("blockParticles", "-noSuchOption"), 0);
+    const std::string unknown = tutorial.log("blockParticles");
+    EXPECT_NE(unknown.find("noSuchOption"), std::string::npos) << unknown;
 }

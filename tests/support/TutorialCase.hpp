@@ -1,6 +1,7 @@
 #pragma once
 // A copy of a tutorial in a scratch directory, with dictionary entries changed, on which the
-// tests run the applications (as a user would: blockParticles, then ispHMudFoam).
+// tests and benchmarks run the applications (as a user would: blockParticles, then
+// ispHMudFoam).
 
 #include "ISPH/case/TimeFolders.hpp"
 
@@ -9,6 +10,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace ISPH::testing
@@ -44,30 +46,33 @@ public:
     /// Replaces the value of every `keyword value;` entry of the file (first match per line).
     void set(const std::string& file, const std::string& keyword, const std::string& value)
     {
-        std::ifstream in(dir_ / file);
-        std::stringstream text;
-        text << in.rdbuf();
         const std::regex entry("(^|\\n)(\\s*" + keyword + "\\s+)[^;\\n]*;");
-        const std::string replaced = std::regex_replace(text.str(), entry, "$01$02" + value + ";");
+        const std::string replaced = std::regex_replace(text(file), entry, "$01$02" + value + ";");
         std::ofstream(dir_ / file) << replaced;
     }
 
-    /// Runs an application of the suite on the case; returns its exit status.
-    int run(const std::string& application) const
+    /// Runs an application of the suite, with `arguments` (default: -case <this case>), its
+    /// output in log.<application>; returns its exit status (-1 if it did not exit normally).
+    int run(const std::string& application, const std::string& arguments = "") const
     {
-        const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/" + application +
-                                    " -case " + path() + " > " + path("log." + application) +
-                                    " 2>&1";
-        return WEXITSTATUS(std::system(command.c_str()));
+        const std::string command = "'" + std::string(ISPH_BINARY_DIR) + "/bin/" + application +
+                                    "' " +
+                                    (arguments.empty() ? "-case '" + path() + "'" : arguments) +
+                                    " > '" + path("log." + application) + "' 2>&1";
+        const int status = std::system(command.c_str());
+        return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
 
-    std::string log(const std::string& application) const
+    /// The text of a file of the case (empty if there is none).
+    std::string text(const std::string& relative) const
     {
-        std::ifstream in(dir_ / ("log." + application));
-        std::stringstream text;
-        text << in.rdbuf();
-        return text.str();
+        std::ifstream in(dir_ / relative);
+        std::stringstream content;
+        content << in.rdbuf();
+        return content.str();
     }
+
+    std::string log(const std::string& application) const { return text("log." + application); }
 
     std::vector<TimeFolder> times() const { return listTimeFolders(path(), "particles.vtp"); }
 
