@@ -121,9 +121,4 @@ vector Case::readGravity() const
     return value;
 }
 
-int Case::reportUnused(std::ostream& out) const
-{
-    return controlDict_->reportUnused(out);
-}
-
 } // namespace ISPH

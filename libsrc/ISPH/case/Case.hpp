@@ -62,9 +62,6 @@ public:
     /// Name of the time folder for time t, with controlDict's timePrecision.
     std::string timeName(scalar t) const { return ISPH::timeName(t, time_.timePrecision); }
 
-    /// Writes every unused-keyword warning of the dictionaries read so far to out.
-    int reportUnused(std::ostream& out) const;
-
 private:
     std::string root_;
     std::shared_ptr<Dictionary> controlDict_;

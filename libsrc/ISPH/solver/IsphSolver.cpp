@@ -116,6 +116,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         }
     }
     fields_.resize(particles_.size());
+    setViscosity();
     neighbours_ = std::make_unique<NeighbourList>(domain_, *table_);
     neighbours_->setGradientScale(gradientScale_);
     // Particle masses consistent with the kernel (Hu & Adams): m = rho0 / sigma0, so that
@@ -175,6 +176,35 @@ void IsphSolver::wrapPeriodic()
     }
 }
 
+void IsphSolver::setViscosity()
+{
+    // Newtonian phases: mu = rho nu, constant; only a reordering of the particles changes it.
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        fields_.mu[i] = phases_[particles_.phase[i]].rho * phases_[particles_.phase[i]].nu;
+    }
+}
+
+void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt)
+{
+    // Eq. 6: u <- u - dt (grad P / rho), with the wall condition of the velocity being projected.
+    const auto n = static_cast<long>(particles_.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        fields_.ax[i] = 0;
+        fields_.az[i] = 0;
+    }
+    addPressureAcceleration(*neighbours_, particles_, fields_, pressure, particles_.u, particles_.w,
+                            dt, g, fields_.ax, fields_.az);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
+        particles_.u[i] += dt * fields_.ax[i];
+        particles_.w[i] += dt * fields_.az[i];
+    }
+}
+
 void IsphSolver::predictor(scalar dt)
 {
     // u* = u^n + dt (g + (1/rho) div tau) (eq. 2 without pressure), r* = r^n + dt u*.
@@ -188,7 +218,6 @@ void IsphSolver::predictor(scalar dt)
         fields_.wOld[i] = particles_.w[i];
         fields_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
         fields_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
-        fields_.mu[i] = phases_[particles_.phase[i]].rho * phases_[particles_.phase[i]].nu;
     }
     if (viscous_)
     {
@@ -244,21 +273,7 @@ void IsphSolver::projection(scalar dt)
     }
     // Corrector, eq. 6: u^{n+1} = u* - dt (grad P / rho).
     auto timer = report_.time(Stage::corrector);
-    const auto n = static_cast<long>(particles_.size());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        fields_.ax[i] = 0;
-        fields_.az[i] = 0;
-    }
-    addPressureAcceleration(*neighbours_, particles_, fields_, particles_.p, particles_.u,
-                            particles_.w, dt, g_, fields_.ax, fields_.az);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        particles_.u[i] += dt * fields_.ax[i];
-        particles_.w[i] += dt * fields_.az[i];
-    }
+    correctVelocity(particles_.p, g_, dt);
 }
 
 void IsphSolver::incompressibilityCorrection(scalar dt)
@@ -292,19 +307,10 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
             lastIterations_ += result.iterations;
         }
         auto timer = report_.time(Stage::corrector);
+        correctVelocity(fields_.dp, vector{}, dt);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i)
         {
-            fields_.ax[i] = 0;
-            fields_.az[i] = 0;
-        }
-        addPressureAcceleration(*neighbours_, particles_, fields_, fields_.dp, particles_.u,
-                                particles_.w, dt, vector{}, fields_.ax, fields_.az);
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < n; ++i)
-        {
-            particles_.u[i] += dt * fields_.ax[i];
-            particles_.w[i] += dt * fields_.az[i];
             particles_.p[i] += fields_.dp[i];
         }
     }
@@ -333,6 +339,7 @@ void IsphSolver::step(scalar dt)
         auto timer = report_.time(Stage::neighbours);
         neighbours_->sortByCell(particles_);
         particles_.reorder(neighbours_->cellOrder());
+        setViscosity();
     }
     {
         auto timer = report_.time(Stage::neighbours);

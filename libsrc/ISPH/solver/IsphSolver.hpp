@@ -54,6 +54,8 @@ private:
     scalar nextDeltaT() const;
     void checkState() const;
     void wrapPeriodic();
+    void setViscosity();
+    void correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt);
     void predictor(scalar dt);
     void projection(scalar dt);
     void incompressibilityCorrection(scalar dt);
