@@ -117,6 +117,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     }
     fields_.resize(particles_.size());
     setViscosity();
+    hasWalls_ = particles_.count(ParticleKind::fluid) < particles_.size();
     neighbours_ = std::make_unique<NeighbourList>(domain_, *table_);
     neighbours_->setGradientScale(gradientScale_);
     // Particle masses consistent with the kernel (Hu & Adams): m = rho0 / sigma0, so that
@@ -395,6 +396,7 @@ void IsphSolver::step(scalar dt)
         shifting_->apply(*neighbours_, particles_, fields_, dt);
         wrapPeriodic();
     }
+    if (hasWalls_)
     {
         auto timer = report_.time(Stage::corrections);
         keepOffWalls(*neighbours_, particles_, wallDistance_ * domain_.dp);

@@ -80,6 +80,7 @@ private:
     TimeStepControl timeStep_;
     RunReport report_;
     bool viscous_ = false;
+    bool hasWalls_ = false;
     bool clampNegativePressure_ = false;
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
