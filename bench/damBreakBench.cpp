@@ -41,9 +41,8 @@ void runAt(scalar dp, int steps)
                 solver.particles().size(), steps, dt, omp_get_max_threads());
     solver.report().summary(solver.particles().size());
     std::cout << log.str().substr(log.str().find("Run summary"));
-    std::printf("    PPE solve share: %.1f%%\n", 100 *
-                                                     solver.report().stageSeconds(Stage::ppeSolve) /
-                                                     solver.report().wallSeconds());
+    std::printf("    PPE solve share: %.1f%%\n",
+                100 * solver.report().stageSeconds("PPE solve") / solver.report().wallSeconds());
 }
 
 } // namespace

@@ -10,7 +10,9 @@ namespace ISPH
 {
 
 FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
-    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0)
+    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0),
+      mirrorParticles_(dict.getOrDefault<bool>("mirrorParticles", true)),
+      clampNegativePressure_(dict.getOrDefault<bool>("clampNegativePressure", true))
 {
     if (!(gamma_ > 0 && gamma_ < 1))
     {
@@ -20,9 +22,12 @@ FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
 }
 
 std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& particles,
-                                const std::vector<scalar>& sigma, std::vector<std::uint8_t>& flag,
-                                std::vector<scalar>& normalX, std::vector<scalar>& normalZ) const
+                                ParticleFields& fields) const
 {
+    const std::vector<scalar>& sigma = fields.sigma;
+    std::vector<std::uint8_t>& flag = fields.freeSurface;
+    std::vector<scalar>& normalX = fields.surfaceNormalX;
+    std::vector<scalar>& normalZ = fields.surfaceNormalZ;
     const auto n = static_cast<long>(particles.size());
     const scalar threshold = gamma_ * sigma0_;
     std::size_t flagged = 0;
@@ -99,24 +104,28 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
 }
 
 void FreeSurface::completeSupport(const NeighbourList& list, ParticleSet& particles,
-                                  FlowFields& fields) const
+                                  ParticleFields& fields)
 {
     const auto n = static_cast<long>(particles.size());
-    // The mirrors' densities need the raw sigma of the neighbours: collect first (into ax).
+    completedSigma_.resize(particles.size());
+    // The mirrors' densities need the raw sigma of the neighbours: collect first.
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        fields.ax[i] = fields.sigma[i];
-        forEachMirror(list, particles, fields, static_cast<std::size_t>(i),
-                      [&](std::size_t, scalar, scalar, scalar, scalar W, scalar)
-                      { fields.ax[i] += W; });
+        completedSigma_[i] = fields.sigma[i];
+        if (mirrorParticles_)
+        {
+            forEachMirror(list, particles, fields, static_cast<std::size_t>(i),
+                          [&](std::size_t, scalar, scalar, scalar, scalar W, scalar)
+                          { completedSigma_[i] += W; });
+        }
         fields.curvature[i] =
-            fields.freeSurface[i] ? std::clamp(sigma0_ / fields.ax[i], 0.5, 2.0) : 1.0;
+            fields.freeSurface[i] ? std::clamp(sigma0_ / completedSigma_[i], 0.5, 2.0) : 1.0;
     }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        fields.sigma[i] = fields.ax[i];
+        fields.sigma[i] = completedSigma_[i];
         particles.rho[i] = particles.mass[i] * fields.sigma[i];
     }
 }

@@ -11,9 +11,9 @@
 // not imaged). The Poisson row
 // (eqs. 17, 19) and the pressure gradient (eq. 18) of i then see a complete support.
 
+#include "ISPH/fields/ParticleFields.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"
 #include "ISPH/particles/ParticleSet.hpp"
-#include "ISPH/solver/FlowFields.hpp"
 
 #include <cmath>
 
@@ -24,12 +24,13 @@ namespace ISPH
 /// image of i itself), with e = (r_i - r_j') / d, d = |r_i - r_j'| and the (normalised) kernel
 /// value and derivative at d. Nothing is visited when i has no surface neighbour and is not
 /// on the surface itself (a surface particle is reflected through its own plane, without an
-/// image of itself: P_s = 0).
+/// image of itself: P_s = 0). Callers visit only when the case has mirror particles on
+/// (FreeSurface::mirrorParticles).
 template <class Visit>
 void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
-                   const FlowFields& fields, std::size_t i, Visit visit)
+                   const ParticleFields& fields, std::size_t i, Visit visit)
 {
-    if (particles.kind[i] != ParticleKind::fluid || !fields.mirrorParticles)
+    if (particles.kind[i] != ParticleKind::fluid)
     {
         return;
     }

@@ -11,14 +11,14 @@ namespace ISPH
 
 namespace
 {
-bool isUnknown(const ParticleSet& particles, const FlowFields& fields, std::size_t i)
+bool isUnknown(const ParticleSet& particles, const ParticleFields& fields, std::size_t i)
 {
     return particles.kind[i] == ParticleKind::fluid && !fields.freeSurface[i];
 }
 
 /// w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) > 0 (eq. 9).
 inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& particles,
-                              const FlowFields& fields, std::size_t i, int k)
+                              const ParticleFields& fields, std::size_t i, int k)
 {
     const int j = list.neighbour[k];
     return -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
@@ -26,14 +26,26 @@ inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& part
 }
 } // namespace
 
-PressurePoissonEquation::PressurePoissonEquation(const Dictionary& dict)
-    : solver_(PoissonSolver::New(dict))
+PressurePoissonEquation::PressurePoissonEquation(const Dictionary& solvers)
+    : solver_(LinearSolver::New(solvers.subDict("p")))
 {
+    controls_ = solver_->controls();
+    correctionControls_ = controls_;
+    if (solvers.isDict("pCorr"))
+    {
+        auto correction = LinearSolver::New(solvers.subDict("pCorr"));
+        correctionControls_ = correction->controls();
+        if (correction->method() != solver_->method())
+        {
+            correctionSolver_ = std::move(correction);
+        }
+    }
 }
 
 void PressurePoissonEquation::assemble(const NeighbourList& list, const ParticleSet& particles,
-                                       const FlowFields& fields)
+                                       const ParticleFields& fields, const FreeSurface* freeSurface)
 {
+    const bool mirrors = freeSurface && freeSurface->mirrorParticles();
     const std::size_t n = particles.size();
     rowOf_.resize(n);
     particleOf_.clear();
@@ -60,6 +72,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
     singular_ = !dirichlet;
     dirichlet_ = dirichlet;
     solvedSinceAssembly_ = false;
+    correctedSinceAssembly_ = false;
 
     // Pass 1: row lengths (the diagonal plus the unknown neighbours).
     rowLength_.resize(static_cast<std::size_t>(rows_));
@@ -113,28 +126,31 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         }
         // Mirror particles beyond the free surface (eqs. 17, 19): the image j' of neighbour j
         // has P_j' = -P_j, so its term w (P_i + P_j) adds w to the diagonal and +w to column j.
-        forEachMirror(list, particles, fields, i,
-                      [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
-                      {
-                          const scalar weight =
-                              -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
-                              (d * (particles.rho[i] + particles.rho[j]));
-                          diagonal += weight;
-                          if (j == static_cast<std::size_t>(i))
+        if (mirrors)
+        {
+            forEachMirror(list, particles, fields, i,
+                          [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
                           {
+                              const scalar weight =
+                                  -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
+                                  (d * (particles.rho[i] + particles.rho[j]));
                               diagonal += weight;
-                              return;
-                          }
-                          const int column = rowOf_[j];
-                          for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
-                          {
-                              if (inner[a] == column)
+                              if (j == static_cast<std::size_t>(i))
                               {
-                                  value[a] += weight;
-                                  break;
+                                  diagonal += weight;
+                                  return;
                               }
-                          }
-                      });
+                              const int column = rowOf_[j];
+                              for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
+                              {
+                                  if (inner[a] == column)
+                                  {
+                                      value[a] += weight;
+                                      break;
+                                  }
+                              }
+                          });
+        }
         inner[diagonalAt] = row;
         value[diagonalAt] = diagonal > 0 ? diagonal : 1.0; // an isolated unknown: P_i = 0
         // Eigen expects increasing column indices within a row: insertion sort (short rows).
@@ -156,7 +172,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
 }
 
 void PressurePoissonEquation::setSource(const NeighbourList& list, const ParticleSet& particles,
-                                        const FlowFields& fields, const std::vector<scalar>& u,
+                                        const ParticleFields& fields, const std::vector<scalar>& u,
                                         const std::vector<scalar>& w, scalar dt, vector g)
 {
     rhs_.resize(rows_);
@@ -216,27 +232,45 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
     }
 }
 
-PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure,
-                                                          scalar tolerance)
+LinearSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure)
 {
-    if (solvedSinceAssembly_)
+    return solveWith(*solver_, controls_, pressure);
+}
+
+LinearSolver::SolveResult PressurePoissonEquation::solveCorrection(std::vector<scalar>& increment)
+{
+    if (!correctionSolver_)
     {
-        solver_->keepPreconditioner(); // the matrix is the one of the last solve
+        return solveWith(*solver_, correctionControls_, increment);
     }
-    solvedSinceAssembly_ = true;
-    const scalar own = solver_->tolerance();
-    if (tolerance > 0)
+    if (correctedSinceAssembly_)
     {
-        solver_->setTolerance(tolerance);
+        correctionSolver_->keepPreconditioner();
     }
+    correctedSinceAssembly_ = true;
+    return solveWith(*correctionSolver_, correctionControls_, increment);
+}
+
+LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solver,
+                                                             const LinearSolver::Controls& controls,
+                                                             std::vector<scalar>& pressure)
+{
+    if (&solver == solver_.get())
+    {
+        if (solvedSinceAssembly_)
+        {
+            solver.keepPreconditioner(); // the matrix is the one of the last solve
+        }
+        solvedSinceAssembly_ = true;
+    }
+    solver.setControls(controls);
     x_.resize(rows_);
     for (int row = 0; row < rows_; ++row)
     {
         x_[row] = pressure[particleOf_[row]];
     }
     // The mirror terms make the rows next to the free surface slightly non-symmetric.
-    const auto result = solver_->solve(matrix_, rhs_, x_, !dirichlet_);
-    solver_->setTolerance(own);
+    const auto result = solver.solve(matrix_, rhs_, x_, !dirichlet_);
     const scalar mean = singular_ && rows_ > 0 ? x_.mean() : 0.0;
     for (int row = 0; row < rows_; ++row)
     {
@@ -250,9 +284,10 @@ PoissonSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& p
 }
 
 void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                             const FlowFields& fields, const std::vector<scalar>& pressure,
-                             const std::vector<scalar>& u, const std::vector<scalar>& w, scalar dt,
-                             vector g, std::vector<scalar>& ax, std::vector<scalar>& az)
+                             const ParticleFields& fields, bool mirrorParticles,
+                             const std::vector<scalar>& pressure, const std::vector<scalar>& u,
+                             const std::vector<scalar>& w, scalar dt, vector g,
+                             std::vector<scalar>& ax, std::vector<scalar>& az)
 {
     const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)
@@ -303,17 +338,21 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
             gz += c * list.dz[k];
         }
         // Mirror particles beyond the free surface (eqs. 16, 18), pressure -P_j.
-        forEachMirror(list, particles, fields, i,
-                      [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)
-                      {
-                          const scalar rhoJ = particles.rho[j];
-                          const scalar average =
-                              (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
-                          const scalar c =
-                              curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr) * average;
-                          gx += c * ex;
-                          gz += c * ez;
-                      });
+        if (mirrorParticles)
+        {
+            forEachMirror(list, particles, fields, i,
+                          [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)
+                          {
+                              const scalar rhoJ = particles.rho[j];
+                              const scalar average =
+                                  (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
+                              const scalar c = curvature *
+                                               pairCoefficient(sigmaI, fields.sigma[j], dWdr) *
+                                               average;
+                              gx += c * ex;
+                              gz += c * ez;
+                          });
+        }
         ax[i] -= gx / particles.mass[i];
         az[i] -= gz / particles.mass[i];
     }

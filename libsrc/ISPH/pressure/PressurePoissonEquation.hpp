@@ -18,10 +18,11 @@
 // correction matrix L_i of eq. 35 so that it stays exact for a linear field where the
 // support is cut by a wall or the surface.
 
+#include "ISPH/boundaries/FreeSurface.hpp"
+#include "ISPH/fields/ParticleFields.hpp"
+#include "ISPH/linearSolvers/LinearSolver.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"
 #include "ISPH/particles/ParticleSet.hpp"
-#include "ISPH/pressure/PoissonSolver.hpp"
-#include "ISPH/solver/FlowFields.hpp"
 
 #include <Eigen/Core>
 #include <memory>
@@ -33,38 +34,49 @@ namespace ISPH
 class PressurePoissonEquation
 {
 public:
-    /// `dict` is the pressure sub-dictionary of system/isphSolution (the solver's settings).
-    explicit PressurePoissonEquation(const Dictionary& dict);
+    /// `solvers` is the solvers dictionary of system/isphSolution: `p` (required) for the
+    /// projection, `pCorr` (optional, default p's settings) for the correction sweeps of
+    /// eq. 12. A pCorr of the same method as p (solver, preconditioner) shares p's solver
+    /// object, so that the sweeps keep its preconditioner.
+    explicit PressurePoissonEquation(const Dictionary& solvers);
 
     /// Assembles the matrix at the current positions (pattern and values; no allocation once
-    /// the arrays have grown).
+    /// the arrays have grown). `freeSurface` is null in a case without one.
     void assemble(const NeighbourList& list, const ParticleSet& particles,
-                  const FlowFields& fields);
+                  const ParticleFields& fields, const FreeSurface* freeSurface);
 
     /// Right-hand side for the velocities (u, w) being projected; `g` is the body force of
     /// the hydrostatic wall term (the zero vector for a pressure increment).
     void setSource(const NeighbourList& list, const ParticleSet& particles,
-                   const FlowFields& fields, const std::vector<scalar>& u,
+                   const ParticleFields& fields, const std::vector<scalar>& u,
                    const std::vector<scalar>& w, scalar dt, vector g);
 
-    /// Solves, starting from `pressure` (warm start) and writing the solution back into it
-    /// for the unknown particles; free-surface particles get 0, boundary particles are left
-    /// alone.
-    /// `tolerance` > 0 replaces the solver's own for this solve.
-    PoissonSolver::SolveResult solve(std::vector<scalar>& pressure, scalar tolerance = 0);
+    /// Solves with the `p` solver, starting from `pressure` (warm start) and writing the
+    /// solution back into it for the unknown particles; free-surface particles get 0,
+    /// boundary particles are left alone.
+    LinearSolver::SolveResult solve(std::vector<scalar>& pressure);
+    /// The same for a pressure increment of a correction sweep, with the `pCorr` solver.
+    LinearSolver::SolveResult solveCorrection(std::vector<scalar>& increment);
 
     std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
     /// RMS of the divergence of the last setSource (1/s).
     scalar divergenceRms() const { return divergenceRms_; }
-    const PoissonSolver& solver() const { return *solver_; }
+    const LinearSolver& solver() const { return *solver_; }
+    const LinearSolver::Controls& correctionControls() const { return correctionControls_; }
     /// The assembled system, for tests: matrix, right-hand side, particle -> row (-1 if none).
-    const PoissonSolver::SparseMatrix& matrix() const { return matrix_; }
+    const LinearSolver::SparseMatrix& matrix() const { return matrix_; }
     const Eigen::VectorXd& rhs() const { return rhs_; }
     const std::vector<int>& rowOf() const { return rowOf_; }
 
 private:
-    std::unique_ptr<PoissonSolver> solver_;
-    PoissonSolver::SparseMatrix matrix_;
+    LinearSolver::SolveResult solveWith(LinearSolver& solver,
+                                        const LinearSolver::Controls& controls,
+                                        std::vector<scalar>& pressure);
+
+    std::unique_ptr<LinearSolver> solver_;
+    std::unique_ptr<LinearSolver> correctionSolver_; // null: the sweeps use solver_
+    LinearSolver::Controls controls_{}, correctionControls_{};
+    LinearSolver::SparseMatrix matrix_;
     Eigen::VectorXd rhs_, x_;
     std::vector<int> rowOf_;      // particle -> row, -1 when not an unknown
     std::vector<int> particleOf_; // row -> particle
@@ -74,6 +86,7 @@ private:
     bool singular_ = false;            // no Dirichlet node: pressure defined up to a constant
     bool dirichlet_ = false;           // a free surface: mirror terms, the matrix is not symmetric
     bool solvedSinceAssembly_ = false; // later solves of this matrix keep the preconditioner
+    bool correctedSinceAssembly_ = false;
     scalar divergenceRms_ = 0;
 };
 
@@ -88,10 +101,12 @@ private:
 /// Fig. 1) and plane mirrors give the same normal gradient, (2/m_s) sum_j A_sj P_sj_bar e_sj.
 /// Boundary neighbours take the Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of the
 /// projected velocity (u, w) (see above), so the gradient sees the wall condition.
+/// `mirrorParticles`: whether the case has them on (FreeSurface::mirrorParticles).
 void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                             const FlowFields& fields, const std::vector<scalar>& pressure,
-                             const std::vector<scalar>& u, const std::vector<scalar>& w, scalar dt,
-                             vector g, std::vector<scalar>& ax, std::vector<scalar>& az);
+                             const ParticleFields& fields, bool mirrorParticles,
+                             const std::vector<scalar>& pressure, const std::vector<scalar>& u,
+                             const std::vector<scalar>& w, scalar dt, vector g,
+                             std::vector<scalar>& ax, std::vector<scalar>& az);
 
 /// P_i - P_b for the boundary neighbour b of particle i, pair k of the list (r_ib = r_i - r_b):
 /// G_ib . r_ib with G_ib = rho_i ((u_i - u_b).n_b / dt n_b + (g.t_b) t_b).

@@ -1,7 +1,8 @@
 #include "ISPH/solver/IsphSolver.hpp"
 
 #include "ISPH/boundaries/BoundaryPressure.hpp"
-#include "ISPH/boundaries/WallPenetration.hpp"
+#include "ISPH/boundaries/Periodicity.hpp"
+#include "ISPH/case/WriteSchedule.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
@@ -35,64 +36,40 @@ void IsphSolver::requestStop()
 }
 
 IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
-    : case_(runCase), log_(log), phases_(runCase.readDict("constant/transportProperties")),
-      g_(runCase.readGravity()), domain_(Domain::read(runCase.readDict("constant/domain"))),
+    : case_(runCase), log_(log), schemes_(runCase.readDict("system/isphSchemes")),
+      solution_(runCase.readDict("system/isphSolution")),
+      phases_(runCase.readDict("constant/transportProperties")), g_(runCase.readGravity()),
+      domain_(Domain::read(runCase.readDict("constant/domain"))),
+      discretisation_(schemes_.subDict("kernel"), domain_.dp),
       timeStep_(runCase.controlDict(), runCase.time().deltaT),
       report_(log, runCase.time().startTime, runCase.time().endTime,
               runCase.controlDict().getOrDefault<scalar>("progressInterval", 5.0))
 {
-    const Dictionary schemes = runCase.readDict("system/isphSchemes");
-    const Dictionary solution = runCase.readDict("system/isphSolution");
-
-    kernel_ = Kernel::New(schemes.subDict("kernel"), domain_.dp);
-    table_ = std::make_unique<KernelTable>(*kernel_);
-    sigma0_ = latticeNumberDensity(*table_, domain_.dp);
-    // Normalise the kernel gradient so that eqs. 4-5 are exact for linear fields on the lattice
-    // (their raw second moment M2 is 0.92 for the hybrid kernel at h = 1.3 dp).
-    gradientScale_ = 1 / latticeGradientMoment(*table_, domain_.dp, sigma0_);
-
-    ppe_ = std::make_unique<PressurePoissonEquation>(solution.subDict("pressure"));
-    if (solution.isDict("freeSurface"))
+    // The layout of OpenFOAM's fvSolution: the settings of earlier versions point to it.
+    if (solution_.found("pressure"))
     {
-        freeSurface_.emplace(solution.subDict("freeSurface"), sigma0_);
-        fields_.mirrorParticles =
-            solution.subDict("freeSurface").getOrDefault<bool>("mirrorParticles", true);
-        // Water at a free surface cannot sustain tension: a negative solution of the Poisson
-        // equation (a wall sucking at fluid that leaves it) is cut to zero.
-        clampNegativePressure_ =
-            solution.subDict("freeSurface").getOrDefault<bool>("clampNegativePressure", true);
+        solution_.error("pressure", "the pressure solver settings are now solvers { p { ... } "
+                                    "pCorr { $p; tolerance 1e-2; } } (as in fvSolution)");
     }
-    const Dictionary& incompressibility = solution.subDictOrEmpty("incompressibility");
+    const Dictionary& incompressibility = solution_.subDictOrEmpty("incompressibility");
+    if (incompressibility.found("solverTolerance"))
+    {
+        incompressibility.error("solverTolerance", "the sweeps' solver tolerance is now "
+                                                   "solvers { pCorr { tolerance ...; } }");
+    }
+    ppe_ = std::make_unique<PressurePoissonEquation>(solution_.subDict("solvers"));
+    if (solution_.isDict("freeSurface"))
+    {
+        freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0());
+    }
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
-    correctorSolverTolerance_ = incompressibility.getOrDefault<scalar>("solverTolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
     {
         incompressibility.error("nCorrectors", "must be between 0 and 20");
     }
-    const Dictionary& corrections = solution.subDictOrEmpty("corrections");
-    if (corrections.isDict("XSPH"))
-    {
-        xsph_.emplace(corrections.subDict("XSPH"));
-    }
-    if (corrections.isDict("collision"))
-    {
-        collision_.emplace(corrections.subDict("collision"), domain_.dp);
-    }
-    if (corrections.isDict("shifting"))
-    {
-        scalar Wdp, dWdr;
-        table_->evaluate(domain_.dp, Wdp, dWdr);
-        shifting_.emplace(corrections.subDict("shifting"), kernel_->h(), domain_.dp, Wdp);
-    }
-    reorderInterval_ = solution.getOrDefault<int>("reorderInterval", 20);
-    wallDistance_ = solution.getOrDefault<scalar>("minWallDistance", 0.25);
-    if (!(wallDistance_ >= 0 && wallDistance_ < 0.5))
-    {
-        solution.error("minWallDistance",
-                       "the closest approach to a wall surface (in dp) must lie in [0, 0.5)");
-    }
-    maxFailedSolves_ = solution.getOrDefault<int>("maxFailedSolves", 5);
+    reorderInterval_ = solution_.getOrDefault<int>("reorderInterval", 20);
+    maxFailedSolves_ = solution_.getOrDefault<int>("maxFailedSolves", 5);
 
     for (std::size_t p = 0; p < phases_.size(); ++p)
     {
@@ -116,20 +93,22 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         }
     }
     fields_.resize(particles_.size());
+    scratch_.resize(particles_.size());
     setViscosity();
-    hasWalls_ = particles_.count(ParticleKind::fluid) < particles_.size();
-    neighbours_ = std::make_unique<NeighbourList>(domain_, *table_);
-    neighbours_->setGradientScale(gradientScale_);
-    // Particle masses consistent with the kernel (Hu & Adams): m = rho0 / sigma0, so that
-    // rho = m sigma equals the phase density on the lattice.
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        particles_.mass[i] = phases_[particles_.phase[i]].rho / sigma0_;
-    }
-    surfaceOutput_.resize(particles_.size());
+    neighbours_ = std::make_unique<NeighbourList>(domain_, discretisation_.table());
+    neighbours_->setGradientScale(discretisation_.gradientScale());
+    discretisation_.setMasses(particles_, phases_);
 
-    schemes.reportUnused(std::cerr);
-    solution.reportUnused(std::cerr);
+    stages_ = {report_.addStage("neighbours"),   report_.addStage("density"),
+               report_.addStage("predictor"),    report_.addStage("free surface"),
+               report_.addStage("PPE assembly"), report_.addStage("PPE solve"),
+               report_.addStage("corrector")};
+    models_ =
+        std::make_unique<ParticleModels>(solution_, discretisation_, domain_, particles_, report_);
+    functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, time_);
+
+    schemes_.reportUnused(std::cerr);
+    solution_.reportUnused(std::cerr);
     runCase.controlDict().reportUnused(std::cerr);
     phases_.dict().reportUnused(std::cerr);
 
@@ -137,12 +116,14 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
          << particles_.count(ParticleKind::fluid) << ", wall "
          << particles_.count(ParticleKind::wall) << ", dummy "
          << particles_.count(ParticleKind::dummy) << "), dp = " << domain_.dp << " m\n"
-         << "Kernel: " << kernel_->type() << ", h = " << kernel_->h() << " m\n"
-         << "Pressure solver: " << ppe_->solver().type()
+         << "Kernel: " << discretisation_.kernel().type()
+         << ", h = " << discretisation_.kernel().h() << " m\n"
+         << "Pressure solver: " << ppe_->solver().method()
          << ", incompressibility correctors: " << nCorrectors_ << "\n"
-         << "Models: free surface " << (freeSurface_ ? "on" : "off") << ", viscosity "
-         << (viscous_ ? "on" : "off") << ", XSPH " << (xsph_ ? "on" : "off") << ", collision "
-         << (collision_ ? "on" : "off") << ", shifting " << (shifting_ ? "on" : "off") << "\n"
+         << "Free surface " << (freeSurface_ ? "on" : "off") << ", viscosity "
+         << (viscous_ ? "on" : "off") << "\n"
+         << "Models: " << models_->names() << "\n"
+         << "Function objects: " << functions_->names() << "\n"
          << "Starting from time " << time_ << "\n"
          << std::endl;
 }
@@ -157,24 +138,6 @@ scalar IsphSolver::nextDeltaT() const
         u2 = std::max(u2, particles_.u[i] * particles_.u[i] + particles_.w[i] * particles_.w[i]);
     }
     return timeStep_.deltaT(std::sqrt(u2), nuMax_, mag(g_), domain_.dp);
-}
-
-void IsphSolver::wrapPeriodic()
-{
-    const auto n = static_cast<long>(particles_.size());
-    const vector size = domain_.size();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        if (domain_.periodicX)
-        {
-            particles_.x[i] -= size.x * std::floor((particles_.x[i] - domain_.min.x) / size.x);
-        }
-        if (domain_.periodicZ)
-        {
-            particles_.z[i] -= size.z * std::floor((particles_.z[i] - domain_.min.z) / size.z);
-        }
-    }
 }
 
 void IsphSolver::setViscosity()
@@ -193,65 +156,70 @@ void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, 
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        fields_.ax[i] = 0;
-        fields_.az[i] = 0;
+        scratch_.ax[i] = 0;
+        scratch_.az[i] = 0;
     }
-    addPressureAcceleration(*neighbours_, particles_, fields_, pressure, particles_.u, particles_.w,
-                            dt, g, fields_.ax, fields_.az);
+    addPressureAcceleration(*neighbours_, particles_, fields_,
+                            freeSurface_ && freeSurface_->mirrorParticles(), pressure, particles_.u,
+                            particles_.w, dt, g, scratch_.ax, scratch_.az);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        particles_.u[i] += dt * fields_.ax[i];
-        particles_.w[i] += dt * fields_.az[i];
+        particles_.u[i] += dt * scratch_.ax[i];
+        particles_.w[i] += dt * scratch_.az[i];
     }
 }
 
-void IsphSolver::predictor(scalar dt)
+void IsphSolver::predictor(StepContext& step)
 {
-    // u* = u^n + dt (g + (1/rho) div tau) (eq. 2 without pressure), r* = r^n + dt u*.
+    // u* = u^n + dt (g + (1/rho) div tau + the models' accelerations) (eq. 2 without
+    // pressure), r* = r^n + dt u*.
+    const scalar dt = step.dt;
     const auto n = static_cast<long>(particles_.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        fields_.xOld[i] = particles_.x[i];
-        fields_.zOld[i] = particles_.z[i];
-        fields_.uOld[i] = particles_.u[i];
-        fields_.wOld[i] = particles_.w[i];
-        fields_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
-        fields_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
+        scratch_.xOld[i] = particles_.x[i];
+        scratch_.zOld[i] = particles_.z[i];
+        scratch_.uOld[i] = particles_.u[i];
+        scratch_.wOld[i] = particles_.w[i];
+        scratch_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
+        scratch_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
     }
     if (viscous_)
     {
         addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu, domain_.dp,
-                               fields_.ax, fields_.az);
+                               scratch_.ax, scratch_.az);
     }
+    models_->addAcceleration(step, scratch_.ax, scratch_.az);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
         if (particles_.kind[i] == ParticleKind::fluid)
         {
-            particles_.u[i] += dt * fields_.ax[i];
-            particles_.w[i] += dt * fields_.az[i];
+            particles_.u[i] += dt * scratch_.ax[i];
+            particles_.w[i] += dt * scratch_.az[i];
         }
         // Boundary particles move rigidly with their prescribed velocity.
         particles_.x[i] += dt * particles_.u[i];
         particles_.z[i] += dt * particles_.w[i];
     }
-    wrapPeriodic();
+    wrapPeriodic(domain_, particles_);
 }
 
 void IsphSolver::projection(scalar dt)
 {
     {
-        auto timer = report_.time(Stage::ppeAssembly);
-        ppe_->assemble(*neighbours_, particles_, fields_);
+        auto timer = report_.time(stages_.ppeAssembly);
+        ppe_->assemble(*neighbours_, particles_, fields_, freeSurface_ ? &*freeSurface_ : nullptr);
         ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt, g_);
     }
-    PoissonSolver::SolveResult result;
+    const bool clamp = freeSurface_ && freeSurface_->clampNegativePressure();
+    LinearSolver::SolveResult result;
     {
-        auto timer = report_.time(Stage::ppeSolve);
+        auto timer = report_.time(stages_.ppeSolve);
         result = ppe_->solve(particles_.p);
-        if (clampNegativePressure_)
+        if (clamp)
         {
             for (auto& value : particles_.p)
             {
@@ -273,20 +241,22 @@ void IsphSolver::projection(scalar dt)
         throw FatalError(message.str());
     }
     // Corrector, eq. 6: u^{n+1} = u* - dt (grad P / rho).
-    auto timer = report_.time(Stage::corrector);
+    auto timer = report_.time(stages_.corrector);
     correctVelocity(particles_.p, g_, dt);
 }
 
 void IsphSolver::incompressibilityCorrection(scalar dt)
 {
     // Eq. 12: the corrected velocity is taken as intermediate again and the Poisson equation
-    // (same matrix) solved for the pressure increment dP that removes its remaining discrete
-    // divergence: P2 = P1 + dP, U2 = U1 - dt grad(dP)/rho.
+    // (same matrix) solved for the pressure increment delta P that removes its remaining
+    // discrete divergence: P2 = P1 + delta P, U2 = U1 - dt grad(delta P)/rho.
     const auto n = static_cast<long>(particles_.size());
+    const bool clamp = freeSurface_ && freeSurface_->clampNegativePressure();
+    std::vector<scalar>& increment = scratch_.pressureIncrement;
     for (int sweep = 0; sweep < nCorrectors_; ++sweep)
     {
         {
-            auto timer = report_.time(Stage::ppeAssembly);
+            auto timer = report_.time(stages_.ppeAssembly);
             ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt,
                             vector{});
         }
@@ -295,24 +265,24 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
             break;
         }
         {
-            auto timer = report_.time(Stage::ppeSolve);
-            std::fill(fields_.dp.begin(), fields_.dp.end(), 0.0);
-            const auto result = ppe_->solve(fields_.dp, correctorSolverTolerance_);
-            if (clampNegativePressure_)
+            auto timer = report_.time(stages_.ppeSolve);
+            std::fill(increment.begin(), increment.end(), 0.0);
+            const auto result = ppe_->solveCorrection(increment);
+            if (clamp)
             {
-                for (std::size_t i = 0; i < fields_.dp.size(); ++i)
+                for (std::size_t i = 0; i < increment.size(); ++i)
                 {
-                    fields_.dp[i] = std::max(fields_.dp[i], -particles_.p[i]);
+                    increment[i] = std::max(increment[i], -particles_.p[i]);
                 }
             }
             lastIterations_ += result.iterations;
         }
-        auto timer = report_.time(Stage::corrector);
-        correctVelocity(fields_.dp, vector{}, dt);
+        auto timer = report_.time(stages_.corrector);
+        correctVelocity(increment, vector{}, dt);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i)
         {
-            particles_.p[i] += fields_.dp[i];
+            particles_.p[i] += increment[i];
         }
     }
 }
@@ -326,81 +296,59 @@ void IsphSolver::updatePositions(scalar dt)
     {
         if (particles_.kind[i] == ParticleKind::fluid)
         {
-            particles_.x[i] = fields_.xOld[i] + 0.5 * dt * (fields_.uOld[i] + particles_.u[i]);
-            particles_.z[i] = fields_.zOld[i] + 0.5 * dt * (fields_.wOld[i] + particles_.w[i]);
+            particles_.x[i] = scratch_.xOld[i] + 0.5 * dt * (scratch_.uOld[i] + particles_.u[i]);
+            particles_.z[i] = scratch_.zOld[i] + 0.5 * dt * (scratch_.wOld[i] + particles_.w[i]);
         }
     }
-    wrapPeriodic();
+    wrapPeriodic(domain_, particles_);
+}
+
+void IsphSolver::updateNeighbours()
+{
+    {
+        auto timer = report_.time(stages_.neighbours);
+        neighbours_->build(particles_);
+    }
+    auto timer = report_.time(stages_.density);
+    computeNumberDensity(*neighbours_, discretisation_.table(), discretisation_.sigma0(),
+                         particles_, fields_.sigma);
 }
 
 void IsphSolver::step(scalar dt)
 {
     if (reorderInterval_ > 0 && stepIndex_ % reorderInterval_ == 0)
     {
-        auto timer = report_.time(Stage::neighbours);
+        auto timer = report_.time(stages_.neighbours);
         neighbours_->sortByCell(particles_);
         particles_.reorder(neighbours_->cellOrder());
         setViscosity();
     }
+    updateNeighbours();
+    StepContext context{*neighbours_, particles_, fields_, time_, dt};
+    models_->correctProperties(context);
+    models_->moveBoundaries(context);
     {
-        auto timer = report_.time(Stage::neighbours);
-        neighbours_->build(particles_);
+        auto timer = report_.time(stages_.predictor);
+        predictor(context);
     }
+    updateNeighbours(); // at the intermediate positions r*
     {
-        auto timer = report_.time(Stage::density);
-        computeNumberDensity(*neighbours_, *table_, sigma0_, particles_, fields_.sigma);
-    }
-    {
-        auto timer = report_.time(Stage::predictor);
-        predictor(dt);
-    }
-    {
-        auto timer = report_.time(Stage::neighbours);
-        neighbours_->build(particles_);
-    }
-    {
-        auto timer = report_.time(Stage::density);
-        computeNumberDensity(*neighbours_, *table_, sigma0_, particles_, fields_.sigma);
-    }
-    {
-        auto timer = report_.time(Stage::freeSurface);
+        auto timer = report_.time(stages_.freeSurface);
         surfaceCount_ = 0;
         if (freeSurface_)
         {
-            surfaceCount_ =
-                freeSurface_->detect(*neighbours_, particles_, fields_.sigma, fields_.freeSurface,
-                                     fields_.surfaceNormalX, fields_.surfaceNormalZ);
+            surfaceCount_ = freeSurface_->detect(*neighbours_, particles_, fields_);
             freeSurface_->completeSupport(*neighbours_, particles_, fields_);
         }
     }
     projection(dt);
     incompressibilityCorrection(dt);
+    models_->correctVelocity(context);
     {
-        auto timer = report_.time(Stage::corrections);
-        if (xsph_)
-        {
-            xsph_->apply(*neighbours_, particles_, fields_);
-        }
-        if (collision_)
-        {
-            collision_->apply(*neighbours_, particles_, fields_);
-        }
-    }
-    {
-        auto timer = report_.time(Stage::corrector);
+        auto timer = report_.time(stages_.corrector);
         updatePositions(dt);
     }
-    if (shifting_)
-    {
-        auto timer = report_.time(Stage::corrections);
-        shifting_->apply(*neighbours_, particles_, fields_, dt);
-        wrapPeriodic();
-    }
-    if (hasWalls_)
-    {
-        auto timer = report_.time(Stage::corrections);
-        keepOffWalls(*neighbours_, particles_, wallDistance_ * domain_.dp);
-    }
+    models_->constrainPositions(context);
     time_ += dt;
     ++stepIndex_;
     checkState();
@@ -437,17 +385,17 @@ void IsphSolver::checkState() const
 
 void IsphSolver::write()
 {
-    auto timer = report_.time(Stage::output);
+    const StageId stage = report_.addStage("output");
+    auto timer = report_.time(stage);
     const std::string name = case_.timeName(time_);
     std::filesystem::create_directories(case_.path(name));
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        surfaceOutput_[i] = fields_.freeSurface[i];
-    }
-    extrapolateBoundaryPressure(*neighbours_, particles_, g_, particles_.p);
-    writeParticles(case_.path(name + "/particles.vtp"), particles_, time_,
-                   {{"freeSurface", &surfaceOutput_}, {"numberDensity", &fields_.sigma}});
+    ParticleSet output = particles_;
+    extrapolateBoundaryPressure(*neighbours_, particles_, g_, output.p);
+    const std::vector<scalar> surface(fields_.freeSurface.begin(), fields_.freeSurface.end());
+    writeParticles(case_.path(name + "/particles.vtp"), output, time_,
+                   {{"freeSurface", &surface}, {"numberDensity", &fields_.sigma}});
     writeCollection(case_.root());
+    functions_->write();
     log_ << "Wrote time " << name << std::endl;
 }
 
@@ -458,13 +406,9 @@ void IsphSolver::run()
     auto previousTerm = std::signal(SIGTERM, onSignal);
     const TimeControl& control = case_.time();
     const scalar endTime = control.endTime;
-    const scalar eps = 1e-9 * std::max(control.deltaT, 1e-12);
-    // The next write time: the first multiple of writeInterval after the start.
-    scalar nextWrite =
-        control.startTime +
-        control.writeInterval *
-            (std::floor((time_ - control.startTime) / control.writeInterval + 1e-6) + 1);
-    long stepsSinceWrite = 0;
+    WriteSchedule schedule(control, time_);
+    const scalar eps = schedule.tolerance();
+    const StageId functionStage = functions_->size() ? report_.addStage("function objects") : -1;
     while (time_ < endTime - eps)
     {
         scalar dt = std::min(nextDeltaT(), endTime - time_);
@@ -475,32 +419,16 @@ void IsphSolver::run()
                              " s (the particle speed diverged); the time folders written so far "
                              "are intact");
         }
-        if (control.writeControl == "adjustableRunTime")
+        step(schedule.limitDeltaT(time_, dt));
+        if (functionStage >= 0)
         {
-            // Reach the next write time in whole steps no larger than dt.
-            const scalar remaining = nextWrite - time_;
-            const scalar steps = std::ceil(remaining / dt - 1e-9);
-            dt = std::min(dt, remaining / std::max(1.0, steps));
+            auto timer = report_.time(functionStage);
+            functions_->execute({particles_, fields_, phases_, g_, time_}, stepIndex_);
         }
-        step(dt);
-        ++stepsSinceWrite;
-        bool writeNow = false;
-        if (control.writeControl == "timeStep")
-        {
-            writeNow = stepsSinceWrite >= static_cast<long>(control.writeInterval);
-        }
-        else if (time_ >= nextWrite - eps * 1e3)
-        {
-            writeNow = true;
-            while (nextWrite <= time_ + eps * 1e3)
-            {
-                nextWrite += control.writeInterval;
-            }
-        }
-        if (writeNow || stopRequested || time_ >= endTime - eps)
+        if (schedule.stepDone(time_) || stopRequested || time_ >= endTime - eps)
         {
             write();
-            stepsSinceWrite = 0;
+            schedule.written();
         }
         if (stopRequested)
         {

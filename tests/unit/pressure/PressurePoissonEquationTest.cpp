@@ -4,11 +4,12 @@
 
 #include "ISPH/pressure/PressurePoissonEquation.hpp"
 #include "ISPH/boundaries/FreeSurface.hpp"
+#include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
-#include "ISPH/kernels/Kernel.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"
 #include "ISPH/particles/Phases.hpp"
 #include "ISPH/setup/BlockParticles.hpp"
+#include "ISPH/sph/Discretisation.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
 
 #include <gtest/gtest.h>
@@ -31,7 +32,8 @@ struct TankAtRest
     Dictionary kernelDict =
         Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel");
     Dictionary surfaceDict = Dictionary::readString("densityRatio 0.95;", "freeSurface");
-    Dictionary solverDict = Dictionary::readString("solver BiCGSTAB; tolerance 1e-10;", "pressure");
+    Dictionary solvers =
+        Dictionary::readString("p { solver BiCGSTAB; tolerance 1e-10; }", "solvers");
 };
 
 } // namespace
@@ -48,22 +50,17 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
     BlockParticles builder(setup.blocks, phases, g);
     ParticleSet particles = builder.generate();
     const Domain domain = builder.domain();
-    const auto kernel = Kernel::New(setup.kernelDict, domain.dp);
-    const KernelTable table(*kernel);
-    const scalar sigma0 = latticeNumberDensity(table, domain.dp);
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        particles.mass[i] = 1000 / sigma0;
-    }
-    NeighbourList list(domain, table);
-    list.setGradientScale(1 / latticeGradientMoment(table, domain.dp, sigma0));
+    const Discretisation discretisation(setup.kernelDict, domain.dp);
+    const scalar sigma0 = discretisation.sigma0();
+    discretisation.setMasses(particles, phases);
+    NeighbourList list(domain, discretisation.table());
+    list.setGradientScale(discretisation.gradientScale());
     list.build(particles);
 
     const scalar dt = 1e-3;
-    FlowFields fields;
+    ParticleFields fields;
     fields.resize(particles.size());
-    fields.mirrorParticles = true;
-    computeNumberDensity(list, table, sigma0, particles, fields.sigma);
+    computeNumberDensity(list, discretisation.table(), sigma0, particles, fields.sigma);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         fields.mu[i] = 1e-3;
@@ -72,14 +69,14 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
             particles.w[i] = g.z * dt; // u* = u^n + g dt from rest
         }
     }
-    const FreeSurface surface(setup.surfaceDict, sigma0);
-    const std::size_t flagged = surface.detect(list, particles, fields.sigma, fields.freeSurface,
-                                               fields.surfaceNormalX, fields.surfaceNormalZ);
+    FreeSurface surface(setup.surfaceDict, sigma0);
+    ASSERT_TRUE(surface.mirrorParticles());
+    const std::size_t flagged = surface.detect(list, particles, fields);
     EXPECT_EQ(flagged, 40u); // the top row
     surface.completeSupport(list, particles, fields);
 
-    PressurePoissonEquation ppe(setup.solverDict);
-    ppe.assemble(list, particles, fields);
+    PressurePoissonEquation ppe(setup.solvers);
+    ppe.assemble(list, particles, fields, &surface);
     ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
     const scalar surfaceLevel = 0.195;
     Eigen::VectorXd hydrostatic(ppe.matrix().rows());
@@ -101,8 +98,8 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
         }
         const scalar relative =
             std::abs(residual[row]) / (ppe.matrix().coeff(row, row) * 1000 * 9.81 * domain.dp);
-        const bool nearSide =
-            particles.x[i] < 2 * kernel->h() || particles.x[i] > 0.4 - 2 * kernel->h();
+        const bool nearSide = particles.x[i] < 2 * discretisation.kernel().h() ||
+                              particles.x[i] > 0.4 - 2 * discretisation.kernel().h();
         scalar& worst = nearSide ? contact : interior;
         worst = std::max(worst, relative);
     }
@@ -123,4 +120,25 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
         }
     }
     EXPECT_LT(error, 5e-4 * 1000 * 9.81 * 0.2);
+}
+
+// solvers { p { ... } pCorr { $p; tolerance 1e-2; } }: the sweeps get pCorr's stopping rule;
+// without pCorr they use p's; a pCorr of the same method shares p's solver (and so its
+// preconditioner), one of another method solves with its own.
+TEST(PressurePoissonEquation, CorrectionSolverFromPCorr)
+{
+    const Dictionary inherited = Dictionary::readString(
+        "p { solver BiCGSTAB; preconditioner Jacobi; tolerance 1e-8; maxIter 500; }"
+        "pCorr { $p; tolerance 1e-2; }",
+        "system/isphSolution");
+    const PressurePoissonEquation shared(inherited);
+    EXPECT_DOUBLE_EQ(shared.correctionControls().tolerance, 1e-2);
+    EXPECT_EQ(shared.correctionControls().maxIter, 500);
+    EXPECT_DOUBLE_EQ(shared.solver().tolerance(), 1e-8);
+
+    const PressurePoissonEquation alone(Dictionary::readString("p { tolerance 1e-7; }", "s"));
+    EXPECT_DOUBLE_EQ(alone.correctionControls().tolerance, 1e-7);
+
+    const Dictionary missing = Dictionary::readString("pCorr { tolerance 1e-2; }", "s");
+    EXPECT_THROW(PressurePoissonEquation{missing}, FatalError);
 }

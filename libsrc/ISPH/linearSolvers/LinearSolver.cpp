@@ -1,35 +1,35 @@
-#include "ISPH/pressure/PoissonSolver.hpp"
+#include "ISPH/linearSolvers/LinearSolver.hpp"
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
 namespace ISPH
 {
 
-PoissonSolver::PoissonSolver(scalar tolerance, int maxIter)
+LinearSolver::LinearSolver(scalar tolerance, int maxIter)
     : tolerance_(tolerance), maxIter_(maxIter)
 {
     if (!(tolerance > 0))
     {
-        throw FatalError("PoissonSolver: tolerance must be > 0, got " + formatScalar(tolerance));
+        throw FatalError("LinearSolver: tolerance must be > 0, got " + formatScalar(tolerance));
     }
     if (maxIter < 1)
     {
-        throw FatalError("PoissonSolver: maxIter must be >= 1, got " + std::to_string(maxIter));
+        throw FatalError("LinearSolver: maxIter must be >= 1, got " + std::to_string(maxIter));
     }
 }
 
-std::unique_ptr<PoissonSolver> PoissonSolver::New(const Dictionary& dict)
+std::unique_ptr<LinearSolver> LinearSolver::New(const Dictionary& dict)
 {
     const word type = dict.getOrDefault<word>("solver", "BiCGSTAB");
-    if (!PoissonSolverRegistry::has(type))
+    if (!LinearSolverRegistry::has(type))
     {
         dict.error("solver", "unknown solver '" + type +
-                                 "'; valid solvers are: " + PoissonSolverRegistry::names());
+                                 "'; valid solvers are: " + LinearSolverRegistry::names());
     }
-    return PoissonSolverRegistry::create(type, dict.name() + ": keyword 'solver'", dict);
+    return LinearSolverRegistry::create(type, dict.name() + ": keyword 'solver'", dict);
 }
 
-PoissonSolver::Controls PoissonSolver::readControls(const Dictionary& dict)
+LinearSolver::Controls LinearSolver::readControls(const Dictionary& dict)
 {
     Controls controls{dict.getOrDefault<scalar>("tolerance", 1e-8),
                       dict.getOrDefault<int>("maxIter", 1000)};
@@ -44,7 +44,7 @@ PoissonSolver::Controls PoissonSolver::readControls(const Dictionary& dict)
     return controls;
 }
 
-void PoissonSolver::checkSystem(const word& solverType, const SparseMatrix& A,
+void LinearSolver::checkSystem(const word& solverType, const SparseMatrix& A,
                                 const Eigen::VectorXd& b, Eigen::VectorXd& x)
 {
     if (A.rows() != A.cols() || b.size() != A.rows())

@@ -3,9 +3,9 @@
 // Dirichlet identity rows (non-symmetric, diagonally dominant).
 
 #include "ISPH/core/Error.hpp"
-#include "ISPH/pressure/BiCGSTABSolver.hpp"
-#include "ISPH/pressure/CGSolver.hpp"
-#include "ISPH/pressure/SORSolver.hpp"
+#include "ISPH/linearSolvers/BiCGSTABSolver.hpp"
+#include "ISPH/linearSolvers/CGSolver.hpp"
+#include "ISPH/linearSolvers/SORSolver.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include <vector>
 
 using namespace ISPH;
-using SparseMatrix = PoissonSolver::SparseMatrix;
+using SparseMatrix = LinearSolver::SparseMatrix;
 
 namespace
 {
@@ -104,7 +104,7 @@ scalar maxError(const Eigen::VectorXd& x, const Eigen::VectorXd& exact)
 struct SolverCase
 {
     std::string name;
-    std::function<std::unique_ptr<PoissonSolver>()> make;
+    std::function<std::unique_ptr<LinearSolver>()> make;
 };
 
 std::ostream& operator<<(std::ostream& out, const SolverCase& c)
@@ -117,7 +117,7 @@ const int maxIter = 5000;
 
 /// For SOR: tolerance is an absolute bound on max |dx|; for the Krylov solvers a bound on
 /// the relative residual |b - A x| / |b|.
-bool isSOR(const PoissonSolver& solver)
+bool isSOR(const LinearSolver& solver)
 {
     return solver.type() == "SOR";
 }
@@ -127,9 +127,9 @@ bool isSOR(const PoissonSolver& solver)
 /// max|dx|: rho = omega - 1 = 0.9 for omega = 1.9 (above the optimal omega), 9 tolerance;
 /// rho = cos^2(pi / 21) = 0.978 for Gauss-Seidel (omega = 1) on laplacian(20), 44 tolerance.
 /// 100 tolerance leaves room for the non-normal iteration matrix's transient growth.
-void expectSolution(const PoissonSolver& solver, const SparseMatrix& A, const Eigen::VectorXd& b,
+void expectSolution(const LinearSolver& solver, const SparseMatrix& A, const Eigen::VectorXd& b,
                     const Eigen::VectorXd& x, const Eigen::VectorXd& exact, scalar condition,
-                    const PoissonSolver::SolveResult& result)
+                    const LinearSolver::SolveResult& result)
 {
     EXPECT_TRUE(result.converged);
     EXPECT_GT(result.iterations, 0);
@@ -149,7 +149,7 @@ void expectSolution(const PoissonSolver& solver, const SparseMatrix& A, const Ei
 class PoissonSolvers : public ::testing::TestWithParam<SolverCase>
 {
 protected:
-    std::unique_ptr<PoissonSolver> solver = GetParam().make();
+    std::unique_ptr<LinearSolver> solver = GetParam().make();
 };
 
 TEST_P(PoissonSolvers, laplacianReachesKnownSolution)
@@ -218,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(
                    [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "ILUT"); }}),
     [](const ::testing::TestParamInfo<SolverCase>& info) { return info.param.name; });
 
-TEST(PoissonSOR, stopsAtFirstSweepWithMaxChangeBelowTolerance)
+TEST(LinearSolverSOR, stopsAtFirstSweepWithMaxChangeBelowTolerance)
 {
     const SparseMatrix A = laplacian(10);
     const Eigen::VectorXd b = A * knownSolution(A.rows());
@@ -242,7 +242,7 @@ TEST(PoissonSOR, stopsAtFirstSweepWithMaxChangeBelowTolerance)
     EXPECT_NEAR(result.residual, maxError(x, previous), 1e-12 * x.lpNorm<Eigen::Infinity>());
 }
 
-TEST(PoissonSOR, relaxationFactorOutsideZeroTwoIsFatal)
+TEST(LinearSolverSOR, relaxationFactorOutsideZeroTwoIsFatal)
 {
     for (scalar omega : {0.0, 2.0, 2.5, -1.0})
     {
@@ -259,14 +259,14 @@ TEST(PoissonSOR, relaxationFactorOutsideZeroTwoIsFatal)
     }
 }
 
-TEST(PoissonSolverControls, nonPositiveToleranceOrMaxIterIsFatal)
+TEST(LinearSolverControls, nonPositiveToleranceOrMaxIterIsFatal)
 {
     EXPECT_THROW(SORSolver(0, 100, 1.5), FatalError);
     EXPECT_THROW(CGSolver(1e-8, 0, "Jacobi"), FatalError);
     EXPECT_THROW(BiCGSTABSolver(-1e-8, 100, "Jacobi"), FatalError);
 }
 
-TEST(PoissonBiCGSTAB, nonSymmetricDiagonallyDominantMatrix)
+TEST(LinearSolverBiCGSTAB, nonSymmetricDiagonallyDominantMatrix)
 {
     const int n = 20;
     const SparseMatrix A = convectionDiffusion(n, 2.0);
@@ -286,7 +286,7 @@ TEST(PoissonBiCGSTAB, nonSymmetricDiagonallyDominantMatrix)
     }
 }
 
-TEST(PoissonCG, refusesNonSymmetricMatrixNamingBiCGSTAB)
+TEST(LinearSolverCG, refusesNonSymmetricMatrixNamingBiCGSTAB)
 {
     const SparseMatrix A = convectionDiffusion(5, 2.0);
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
@@ -303,13 +303,13 @@ TEST(PoissonCG, refusesNonSymmetricMatrixNamingBiCGSTAB)
     }
 }
 
-TEST(PoissonKrylov, unknownPreconditionerIsFatal)
+TEST(LinearSolverKrylov, unknownPreconditionerIsFatal)
 {
     EXPECT_THROW(CGSolver(1e-8, 100, "ILUT"), FatalError);
     EXPECT_THROW(BiCGSTABSolver(1e-8, 100, "incompleteCholesky"), FatalError);
 }
 
-TEST(PoissonKrylov, maxIterReachedIsReportedNotConverged)
+TEST(LinearSolverKrylov, maxIterReachedIsReportedNotConverged)
 {
     const SparseMatrix A = laplacian(20);
     const Eigen::VectorXd b = A * knownSolution(A.rows());

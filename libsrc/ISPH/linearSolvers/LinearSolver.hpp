@@ -1,8 +1,10 @@
 #pragma once
-// Solvers of the pressure Poisson equation (eqs. 9-10) A p = b, behind one interface.
-// A solver is chosen by name from the `pressure` sub-dictionary of system/isphSolution:
-//   pressure { solver BiCGSTAB; preconditioner Jacobi; tolerance 1e-8; maxIter 1000; }
-// Each model registers itself in its .cpp file (PoissonSolverRegistry), so adding a solver is
+// Solvers of sparse linear systems A x = b (the pressure Poisson equation, eqs. 9-10, and
+// later the implicit viscous step), behind one interface. A solver is chosen by name from a
+// sub-dictionary of `solvers` in system/isphSolution, as OpenFOAM's fvSolution:
+//   solvers { p { solver BiCGSTAB; preconditioner Jacobi; tolerance 1e-8; maxIter 1000; }
+//             pCorr { $p; tolerance 1e-2; } }
+// Each model registers itself in its .cpp file (LinearSolverRegistry), so adding a solver is
 // adding a file. The caller assembles A directly in compressed row (CSR) form.
 
 #include "ISPH/core/Registry.hpp"
@@ -17,7 +19,7 @@ namespace ISPH
 
 class Dictionary;
 
-class PoissonSolver
+class LinearSolver
 {
 public:
     using SparseMatrix = Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>;
@@ -30,13 +32,13 @@ public:
     };
 
     /// Throws FatalError unless tolerance > 0 and maxIter > 0.
-    PoissonSolver(scalar tolerance, int maxIter);
-    virtual ~PoissonSolver() = default;
+    LinearSolver(scalar tolerance, int maxIter);
+    virtual ~LinearSolver() = default;
 
-    /// Reads `solver` (SOR | CG | BiCGSTAB; default BiCGSTAB) from `dict`, the `pressure`
-    /// sub-dictionary; the models read `tolerance` (default 1e-8), `maxIter` (default 1000)
-    /// and their own keywords.
-    static std::unique_ptr<PoissonSolver> New(const Dictionary& dict);
+    /// Reads `solver` (SOR | CG | BiCGSTAB; default BiCGSTAB) from `dict`, e.g. `solvers.p`;
+    /// the models read `tolerance` (default 1e-8), `maxIter` (default 1000) and their own
+    /// keywords.
+    static std::unique_ptr<LinearSolver> New(const Dictionary& dict);
 
     /// Solves A x = b. On entry x is the initial guess (warm start; a vector of the wrong
     /// size is replaced by zeros), on exit the solution. `symmetric` tells whether A is
@@ -46,10 +48,11 @@ public:
 
     /// The name the solver is selected by.
     virtual word type() const = 0;
+    /// The method with every setting that changes the iteration other than the stopping
+    /// rule (e.g. "BiCGSTAB Jacobi"): two solvers of the same method can share one object.
+    virtual word method() const { return type(); }
 
     scalar tolerance() const { return tolerance_; }
-    /// Changes the stopping tolerance of later solves (e.g. looser for correction sweeps).
-    void setTolerance(scalar tolerance) { tolerance_ = tolerance; }
 
     /// Tells the solver that the next solve is of the same matrix object with the same values
     /// as the last one (the correction sweeps): it may keep its preconditioner. Otherwise
@@ -57,12 +60,19 @@ public:
     void keepPreconditioner() { keepPreconditioner_ = true; }
     int maxIter() const { return maxIter_; }
 
-    /// The settings every solver has, for the models' factories.
+    /// The stopping rule every solver has.
     struct Controls
     {
         scalar tolerance;
         int maxIter;
     };
+    Controls controls() const { return {tolerance_, maxIter_}; }
+    /// Changes the stopping rule of later solves (e.g. the looser pCorr of the sweeps).
+    void setControls(const Controls& controls)
+    {
+        tolerance_ = controls.tolerance;
+        maxIter_ = controls.maxIter;
+    }
     /// Reads and checks `tolerance` and `maxIter` (errors point at the entry).
     static Controls readControls(const Dictionary& dict);
 
@@ -79,6 +89,6 @@ private:
     int maxIter_;
 };
 
-using PoissonSolverRegistry = Registry<PoissonSolver, const Dictionary&>;
+using LinearSolverRegistry = Registry<LinearSolver, const Dictionary&>;
 
 } // namespace ISPH

@@ -1,4 +1,4 @@
-#include "ISPH/solver/RunReport.hpp"
+#include "ISPH/case/RunReport.hpp"
 
 #include <cstdio>
 
@@ -16,12 +16,29 @@ double RunReport::wallSeconds() const
     return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
-const char* RunReport::stageName(Stage stage)
+StageId RunReport::addStage(const std::string& name)
 {
-    static const char* names[] = {"neighbours",   "density",      "predictor",
-                                  "free surface", "PPE assembly", "PPE solve",
-                                  "corrector",    "corrections",  "output"};
-    return names[static_cast<int>(stage)];
+    for (std::size_t s = 0; s < stages_.size(); ++s)
+    {
+        if (stages_[s].name == name)
+        {
+            return static_cast<StageId>(s);
+        }
+    }
+    stages_.push_back({name, 0.0});
+    return static_cast<StageId>(stages_.size() - 1);
+}
+
+double RunReport::stageSeconds(const std::string& name) const
+{
+    for (const NamedStage& stage : stages_)
+    {
+        if (stage.name == name)
+        {
+            return stage.seconds;
+        }
+    }
+    return 0.0;
 }
 
 void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidual,
@@ -67,15 +84,14 @@ void RunReport::summary(std::size_t particles) const
     out_ << line;
     out_ << "\n    stage                 seconds    share\n";
     double total = 0;
-    for (double s : seconds_)
+    for (const NamedStage& stage : stages_)
     {
-        total += s;
+        total += stage.seconds;
     }
-    for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+    for (const NamedStage& stage : stages_)
     {
-        std::snprintf(line, sizeof line, "    %-18s %10.3f   %5.1f%%\n",
-                      stageName(static_cast<Stage>(s)), seconds_[s],
-                      total > 0 ? 100 * seconds_[s] / total : 0.0);
+        std::snprintf(line, sizeof line, "    %-18s %10.3f   %5.1f%%\n", stage.name.c_str(),
+                      stage.seconds, total > 0 ? 100 * stage.seconds / total : 0.0);
         out_ << line;
     }
     out_ << std::flush;

@@ -1,4 +1,4 @@
-#include "ISPH/pressure/BiCGSTABSolver.hpp"
+#include "ISPH/linearSolvers/BiCGSTABSolver.hpp"
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -7,11 +7,11 @@ namespace ISPH
 
 namespace
 {
-const bool registered = PoissonSolverRegistry::add(
+const bool registered = LinearSolverRegistry::add(
     "BiCGSTAB",
-    [](const Dictionary& dict) -> std::unique_ptr<PoissonSolver>
+    [](const Dictionary& dict) -> std::unique_ptr<LinearSolver>
     {
-        const auto controls = PoissonSolver::readControls(dict);
+        const auto controls = LinearSolver::readControls(dict);
         const word preconditioner =
             dict.getWordOrDefault("preconditioner", BiCGSTABSolver::preconditioners(), "Jacobi");
         return std::make_unique<BiCGSTABSolver>(controls.tolerance, controls.maxIter,
@@ -26,7 +26,7 @@ const std::vector<word>& BiCGSTABSolver::preconditioners()
 }
 
 BiCGSTABSolver::BiCGSTABSolver(scalar tolerance, int maxIter, const word& preconditioner)
-    : PoissonSolver(tolerance, maxIter), preconditioner_(preconditioner)
+    : LinearSolver(tolerance, maxIter), preconditioner_(preconditioner)
 {
     if (preconditioner == "none")
     {
@@ -49,7 +49,7 @@ BiCGSTABSolver::BiCGSTABSolver(scalar tolerance, int maxIter, const word& precon
     }
 }
 
-PoissonSolver::SolveResult BiCGSTABSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+LinearSolver::SolveResult BiCGSTABSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                                  Eigen::VectorXd& x, bool /*symmetric*/)
 {
     checkSystem(type(), A, b, x);

@@ -1,31 +1,20 @@
 #pragma once
 // What a user sees of a run: a progress line at a steady wall-clock rate, and at the end a
 // DualSPHysics-style summary (particles, steps, wall time, PPE iterations, particle-steps/s)
-// with the time spent in each stage.
+// with the time spent in each named stage (the solver's own and one per model).
 
 #include "ISPH/core/Types.hpp"
 
-#include <array>
 #include <chrono>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace ISPH
 {
 
-enum class Stage
-{
-    neighbours,
-    density,
-    predictor,
-    freeSurface,
-    ppeAssembly,
-    ppeSolve,
-    corrector,
-    corrections,
-    output,
-    count
-};
+/// A stage of the step, as registered with RunReport::addStage.
+using StageId = int;
 
 class RunReport
 {
@@ -34,25 +23,30 @@ public:
 
     RunReport(std::ostream& out, scalar startTime, scalar endTime, scalar progressInterval);
 
-    /// Times a stage: auto t = report.time(Stage::ppeSolve); ... ; (ends with the scope).
+    /// The stage called `name` (a new one is added at the end of the table; a name given
+    /// before returns that stage).
+    StageId addStage(const std::string& name);
+
+    /// Times a stage: auto t = report.time(solveStage); ... ; (ends with the scope).
     class Timer
     {
     public:
-        Timer(RunReport& report, Stage stage) : report_(report), stage_(stage), start_(Clock::now())
+        Timer(RunReport& report, StageId stage)
+            : report_(report), stage_(stage), start_(Clock::now())
         {
         }
         ~Timer()
         {
-            report_.seconds_[static_cast<int>(stage_)] +=
+            report_.stages_[stage_].seconds +=
                 std::chrono::duration<double>(Clock::now() - start_).count();
         }
 
     private:
         RunReport& report_;
-        Stage stage_;
+        StageId stage_;
         Clock::time_point start_;
     };
-    Timer time(Stage stage) { return Timer(*this, stage); }
+    Timer time(StageId stage) { return Timer(*this, stage); }
 
     /// Records a finished step; prints the progress line when progressInterval seconds of wall
     /// time have passed since the last one.
@@ -64,14 +58,19 @@ public:
     long steps() const { return steps_; }
     double wallSeconds() const;
     double meanPpeIterations() const { return steps_ ? double(ppeIterations_) / steps_ : 0.0; }
-    double stageSeconds(Stage stage) const { return seconds_[static_cast<int>(stage)]; }
-    static const char* stageName(Stage stage);
+    /// Seconds spent in the stage called `name` (0 if there is none).
+    double stageSeconds(const std::string& name) const;
 
 private:
     std::ostream& out_;
     scalar startTime_, endTime_, progressInterval_;
     Clock::time_point start_, lastPrint_;
-    std::array<double, static_cast<int>(Stage::count)> seconds_{};
+    struct NamedStage
+    {
+        std::string name;
+        double seconds = 0;
+    };
+    std::vector<NamedStage> stages_;
     long steps_ = 0;
     long ppeIterations_ = 0;
     double particleSteps_ = 0;

@@ -4,7 +4,7 @@
 // symbolic analysis are reused while the matrix pattern stays the same.
 
 #include "ISPH/core/Error.hpp"
-#include "ISPH/pressure/PoissonSolver.hpp"
+#include "ISPH/linearSolvers/LinearSolver.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -21,7 +21,7 @@ struct MatrixPattern
     Eigen::Index nonZeros = -1;
 
     /// Records A's pattern; returns whether it differs from the one recorded before.
-    bool update(const PoissonSolver::SparseMatrix& A)
+    bool update(const LinearSolver::SparseMatrix& A)
     {
         const bool changed = A.rows() != rows || A.nonZeros() != nonZeros;
         rows = A.rows();
@@ -35,9 +35,9 @@ struct MatrixPattern
 /// SolveResult::residual is Eigen's estimate of that relative residual. The preconditioner is
 /// recomputed unless keepPreconditioner is set (same matrix as the last solve).
 template <class EigenSolver>
-PoissonSolver::SolveResult
+LinearSolver::SolveResult
 krylovSolve(EigenSolver& solver, MatrixPattern& pattern, const word& solverType, scalar tolerance,
-            int maxIter, const PoissonSolver::SparseMatrix& A, const Eigen::VectorXd& b,
+            int maxIter, const LinearSolver::SparseMatrix& A, const Eigen::VectorXd& b,
             Eigen::VectorXd& x, bool& keepPreconditioner)
 {
     const bool newPattern = pattern.update(A);

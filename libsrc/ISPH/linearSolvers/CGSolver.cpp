@@ -1,4 +1,4 @@
-#include "ISPH/pressure/CGSolver.hpp"
+#include "ISPH/linearSolvers/CGSolver.hpp"
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -7,11 +7,11 @@ namespace ISPH
 
 namespace
 {
-const bool registered = PoissonSolverRegistry::add(
+const bool registered = LinearSolverRegistry::add(
     "CG",
-    [](const Dictionary& dict) -> std::unique_ptr<PoissonSolver>
+    [](const Dictionary& dict) -> std::unique_ptr<LinearSolver>
     {
-        const auto controls = PoissonSolver::readControls(dict);
+        const auto controls = LinearSolver::readControls(dict);
         const word preconditioner =
             dict.getWordOrDefault("preconditioner", CGSolver::preconditioners(), "Jacobi");
         return std::make_unique<CGSolver>(controls.tolerance, controls.maxIter, preconditioner);
@@ -25,7 +25,7 @@ const std::vector<word>& CGSolver::preconditioners()
 }
 
 CGSolver::CGSolver(scalar tolerance, int maxIter, const word& preconditioner)
-    : PoissonSolver(tolerance, maxIter), preconditioner_(preconditioner)
+    : LinearSolver(tolerance, maxIter), preconditioner_(preconditioner)
 {
     if (preconditioner == "none")
     {
@@ -46,7 +46,7 @@ CGSolver::CGSolver(scalar tolerance, int maxIter, const word& preconditioner)
     }
 }
 
-PoissonSolver::SolveResult CGSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+LinearSolver::SolveResult CGSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                            Eigen::VectorXd& x, bool symmetric)
 {
     if (!symmetric)

@@ -6,15 +6,16 @@
 // uses 1e-6) or after maxIter sweeps. The paper's omega is 1.85 to 1.96.
 // Dictionary keyword: relaxationFactor (default 1.9, in (0, 2)).
 
-#include "ISPH/pressure/PoissonSolver.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/linearSolvers/LinearSolver.hpp"
 
 namespace ISPH
 {
 
-class SORSolver final : public PoissonSolver
+class SORSolver final : public LinearSolver
 {
 public:
-    /// Throws FatalError unless 0 < relaxationFactor < 2 (and as PoissonSolver).
+    /// Throws FatalError unless 0 < relaxationFactor < 2 (and as LinearSolver).
     SORSolver(scalar tolerance, int maxIter, scalar relaxationFactor);
 
     /// `symmetric` is not used. SolveResult::residual is the last sweep's max |x^{k+1} - x^k|.
@@ -22,6 +23,7 @@ public:
     SolveResult solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                       bool symmetric) override;
     word type() const override { return "SOR"; }
+    word method() const override { return type() + " " + formatScalar(omega_); }
 
     scalar relaxationFactor() const { return omega_; }
 

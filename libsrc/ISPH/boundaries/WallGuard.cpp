@@ -1,7 +1,33 @@
-#include "ISPH/boundaries/WallPenetration.hpp"
+#include "ISPH/boundaries/WallGuard.hpp"
+
+#include "ISPH/dictionary/Dictionary.hpp"
 
 namespace ISPH
 {
+
+namespace
+{
+const bool registered = ParticleModelRegistry::add(
+    "wallGuard", [](const ModelSetup& setup) -> std::unique_ptr<ParticleModel>
+    { return std::make_unique<WallGuard>(setup.dict, setup.discretisation.dp()); });
+} // namespace
+
+WallGuard::WallGuard(const Dictionary& solution, scalar dp)
+    : ParticleModel("wallGuard", constrainPositionsHook)
+{
+    const scalar distance = solution.getOrDefault<scalar>("minWallDistance", 0.25);
+    if (!(distance >= 0 && distance < 0.5))
+    {
+        solution.error("minWallDistance",
+                       "the closest approach to a wall surface (in dp) must lie in [0, 0.5)");
+    }
+    minDistance_ = distance * dp;
+}
+
+void WallGuard::constrainPositions(StepContext& step)
+{
+    keepOffWalls(step.neighbours, step.particles, minDistance_);
+}
 
 std::size_t keepOffWalls(const NeighbourList& list, ParticleSet& particles, scalar minDistance)
 {

@@ -3,7 +3,7 @@
 // definite pressure matrix. Stops at relative residual |b - A x| / |b| <= tolerance.
 // Dictionary keyword: preconditioner (none | Jacobi | incompleteCholesky; default Jacobi).
 
-#include "ISPH/pressure/KrylovSolve.hpp"
+#include "ISPH/linearSolvers/KrylovSolve.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -13,10 +13,10 @@
 namespace ISPH
 {
 
-class CGSolver final : public PoissonSolver
+class CGSolver final : public LinearSolver
 {
 public:
-    /// Throws FatalError for a preconditioner not in preconditioners() (and as PoissonSolver).
+    /// Throws FatalError for a preconditioner not in preconditioners() (and as LinearSolver).
     CGSolver(scalar tolerance, int maxIter, const word& preconditioner);
 
     /// The valid preconditioner names.
@@ -26,6 +26,7 @@ public:
     SolveResult solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                       bool symmetric) override;
     word type() const override { return "CG"; }
+    word method() const override { return type() + " " + preconditioner_; }
 
     const word& preconditioner() const { return preconditioner_; }
 

@@ -1,4 +1,4 @@
-#include "ISPH/pressure/SORSolver.hpp"
+#include "ISPH/linearSolvers/SORSolver.hpp"
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -15,11 +15,11 @@ bool validRelaxationFactor(scalar omega)
     return omega > 0 && omega < 2;
 }
 
-const bool registered = PoissonSolverRegistry::add(
+const bool registered = LinearSolverRegistry::add(
     "SOR",
-    [](const Dictionary& dict) -> std::unique_ptr<PoissonSolver>
+    [](const Dictionary& dict) -> std::unique_ptr<LinearSolver>
     {
-        const auto controls = PoissonSolver::readControls(dict);
+        const auto controls = LinearSolver::readControls(dict);
         const scalar omega = dict.getOrDefault<scalar>("relaxationFactor", 1.9);
         if (!validRelaxationFactor(omega))
         {
@@ -30,7 +30,7 @@ const bool registered = PoissonSolverRegistry::add(
 } // namespace
 
 SORSolver::SORSolver(scalar tolerance, int maxIter, scalar relaxationFactor)
-    : PoissonSolver(tolerance, maxIter), omega_(relaxationFactor)
+    : LinearSolver(tolerance, maxIter), omega_(relaxationFactor)
 {
     if (!validRelaxationFactor(relaxationFactor))
     {
@@ -39,7 +39,7 @@ SORSolver::SORSolver(scalar tolerance, int maxIter, scalar relaxationFactor)
     }
 }
 
-PoissonSolver::SolveResult SORSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+LinearSolver::SolveResult SORSolver::solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                             Eigen::VectorXd& x, bool /*symmetric*/)
 {
     checkSystem(type(), A, b, x);

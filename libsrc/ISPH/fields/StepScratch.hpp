@@ -1,0 +1,29 @@
+#pragma once
+// The solver's own work arrays of one time step: the start-of-step state that the position
+// update of eq. 12 needs, an acceleration, and the pressure increment of a correction sweep.
+// Sized once per particle count; no stage outside the solver reads them.
+
+#include "ISPH/core/Types.hpp"
+
+#include <vector>
+
+namespace ISPH
+{
+
+struct StepScratch
+{
+    std::vector<scalar> xOld, zOld;        // positions at the start of the step
+    std::vector<scalar> uOld, wOld;        // velocities at the start of the step
+    std::vector<scalar> ax, az;            // an acceleration
+    std::vector<scalar> pressureIncrement; // delta P of a correction sweep (eq. 12)
+
+    void resize(std::size_t n)
+    {
+        for (auto* array : {&xOld, &zOld, &uOld, &wOld, &ax, &az, &pressureIncrement})
+        {
+            array->resize(n, 0.0);
+        }
+    }
+};
+
+} // namespace ISPH
