@@ -14,6 +14,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -54,21 +56,50 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(const char* name, const std::vector<
     return array;
 }
 
-vtkDataArray* requireArray(vtkPointData* data, const char* name, int components,
-                           const std::string& path)
+/// The point-data array `name`, or nullptr when the file has none.
+vtkDataArray* optionalArray(vtkPointData* data, const char* name, int components,
+                            const std::string& path)
 {
     vtkDataArray* array = data->GetArray(name);
-    if (!array)
-    {
-        throw FatalError(path + ": particle file has no array '" + name + "'");
-    }
-    if (array->GetNumberOfComponents() != components)
+    if (array && array->GetNumberOfComponents() != components)
     {
         throw FatalError(path + ": array '" + name + "' has " +
                          std::to_string(array->GetNumberOfComponents()) + " components, expected " +
                          std::to_string(components));
     }
     return array;
+}
+
+vtkDataArray* requireArray(vtkPointData* data, const char* name, int components,
+                           const std::string& path)
+{
+    vtkDataArray* array = optionalArray(data, name, components, path);
+    if (!array)
+    {
+        throw FatalError(path + ": particle file has no array '" + name + "'");
+    }
+    return array;
+}
+
+/// The field-data string array patchNames; empty for files written before patches existed.
+std::vector<std::string> readPatchNames(vtkFieldData* fieldData, const std::string& path)
+{
+    vtkAbstractArray* stored = fieldData->GetAbstractArray("patchNames");
+    if (!stored)
+    {
+        return {};
+    }
+    auto* strings = vtkStringArray::SafeDownCast(stored);
+    if (!strings)
+    {
+        throw FatalError(path + ": field data 'patchNames' is not a string array");
+    }
+    std::vector<std::string> names;
+    for (vtkIdType i = 0; i < strings->GetNumberOfValues(); ++i)
+    {
+        names.push_back(strings->GetValue(i));
+    }
+    return names;
 }
 
 } // namespace
@@ -114,15 +145,20 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
     vtkNew<vtkLongLongArray> id;
     id->SetName("id");
     id->SetNumberOfTuples(n);
+    vtkNew<vtkTypeInt32Array> patch;
+    patch->SetName("patch");
+    patch->SetNumberOfTuples(n);
     for (vtkIdType i = 0; i < n; ++i)
     {
         phase->SetValue(i, particles.phase[i]);
         kind->SetValue(i, static_cast<unsigned char>(particles.kind[i]));
         id->SetValue(i, particles.id[i]);
+        patch->SetValue(i, particles.patch[i]);
     }
     data->AddArray(phase);
     data->AddArray(kind);
     data->AddArray(id);
+    data->AddArray(patch);
     for (const auto& field : extra)
     {
         data->AddArray(scalarArray(field.name.c_str(), *field.values));
@@ -132,6 +168,13 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
     timeValue->SetName("TimeValue");
     timeValue->InsertNextValue(time);
     poly->GetFieldData()->AddArray(timeValue);
+    vtkNew<vtkStringArray> patchNames;
+    patchNames->SetName("patchNames");
+    for (const auto& name : particles.patchNames)
+    {
+        patchNames->InsertNextValue(name);
+    }
+    poly->GetFieldData()->AddArray(patchNames);
 
     writeAtomically(path,
                     [&](const std::string& temporary)
@@ -178,6 +221,7 @@ ParticleSet readParticles(const std::string& path, scalar* time)
     vtkDataArray* phase = requireArray(data, "phase", 1, path);
     vtkDataArray* kind = requireArray(data, "kind", 1, path);
     vtkDataArray* id = requireArray(data, "id", 1, path);
+    vtkDataArray* patch = optionalArray(data, "patch", 1, path); // older files have none
 
     if (time)
     {
@@ -189,6 +233,8 @@ ParticleSet readParticles(const std::string& path, scalar* time)
     }
     ParticleSet particles;
     particles.resize(static_cast<std::size_t>(n));
+    particles.patchNames = readPatchNames(poly->GetFieldData(), path);
+    const auto patchCount = static_cast<long long>(particles.patchNames.size());
     for (vtkIdType i = 0; i < n; ++i)
     {
         double point[3];
@@ -212,6 +258,23 @@ ParticleSet readParticles(const std::string& path, scalar* time)
         }
         particles.kind[i] = static_cast<ParticleKind>(k);
         particles.id[i] = static_cast<label>(id->GetComponent(i, 0));
+        if (patch)
+        {
+            const auto index = static_cast<long long>(patch->GetComponent(i, 0));
+            if (index < ParticleSet::noPatch || index >= patchCount)
+            {
+                std::string valid = "-1 (no patch)";
+                for (std::size_t name = 0; name < particles.patchNames.size(); ++name)
+                {
+                    valid += ", " + std::to_string(name) + " (" + particles.patchNames[name] + ")";
+                }
+                throw FatalError(path + ": particle id " + std::to_string(particles.id[i]) +
+                                 " has patch " + std::to_string(index) +
+                                 ", which is not one of the file's patches (field data " +
+                                 "patchNames): " + valid);
+            }
+            particles.patch[i] = static_cast<std::int32_t>(index);
+        }
     }
     return particles;
 }

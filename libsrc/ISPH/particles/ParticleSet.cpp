@@ -1,5 +1,7 @@
 #include "ISPH/particles/ParticleSet.hpp"
 
+#include "ISPH/core/Error.hpp"
+
 #include <algorithm>
 
 namespace ISPH
@@ -45,6 +47,7 @@ void ParticleSet::resize(std::size_t n)
     phase.resize(n, 0);
     kind.resize(n, ParticleKind::fluid);
     id.resize(n, 0);
+    patch.resize(n, noPatch);
 }
 
 void ParticleSet::reserve(std::size_t n)
@@ -56,6 +59,7 @@ void ParticleSet::reserve(std::size_t n)
     phase.reserve(n);
     kind.reserve(n);
     id.reserve(n);
+    patch.reserve(n);
 }
 
 void ParticleSet::push(scalar px, scalar pz, ParticleKind k, std::uint8_t ph, scalar m,
@@ -95,11 +99,33 @@ void ParticleSet::reorder(const std::vector<std::size_t>& order)
     permute(id, order, scratchLabel_);
     permute(phase, order, scratchByte_);
     permute(kind, order, scratchKind_);
+    permute(patch, order, scratchPatch_);
 }
 
 std::size_t ParticleSet::count(ParticleKind k) const
 {
     return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+std::int32_t ParticleSet::patchIndex(const std::string& name) const
+{
+    const auto found = std::find(patchNames.begin(), patchNames.end(), name);
+    if (found != patchNames.end())
+    {
+        return static_cast<std::int32_t>(found - patchNames.begin());
+    }
+    std::string list;
+    for (const auto& patchName : patchNames)
+    {
+        list += " " + patchName;
+    }
+    throw FatalError("unknown patch '" + name + "'; the particles' patches are:" +
+                     (list.empty() ? std::string(" none (no walls)") : list));
+}
+
+std::size_t ParticleSet::countInPatch(std::int32_t index) const
+{
+    return static_cast<std::size_t>(std::count(patch.begin(), patch.end(), index));
 }
 
 } // namespace ISPH

@@ -138,6 +138,8 @@ void BlockParticles::readWalls(const Dictionary& walls)
         const word type = w.getWord("type", {"tank", "plate"});
         Wall base;
         base.name = name;
+        base.patch = static_cast<std::int32_t>(patchNames_.size());
+        patchNames_.push_back(name);
         base.dummyRows = w.getOrDefault<int>("dummyRows", 2);
         base.velocity = w.getOrDefault<vector>("velocity", vector{});
         base.phase = w.found("phase") ? phases_.index(w.get<word>("phase"), w, "phase") : 0;
@@ -267,11 +269,10 @@ void BlockParticles::fillRegions(ParticleSet& particles, std::vector<int>& regio
     }
 }
 
-void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf) const
+void BlockParticles::buildWalls(ParticleSet& particles) const
 {
-    for (std::size_t wi = 0; wi < walls_.size(); ++wi)
+    for (const Wall& wall : walls_)
     {
-        const Wall& wall = walls_[wi];
         const vector along = wall.end - wall.start;
         const vector tangent = along / mag(along);
         const long n = std::max(1L, std::lround(mag(along) / dp_));
@@ -295,7 +296,7 @@ void BlockParticles::buildWalls(ParticleSet& particles, std::vector<int>& wallOf
                 particles.wallNormalX[j] = wall.normal.x;
                 particles.wallNormalZ[j] = wall.normal.z;
                 particles.wallDistance[j] = (k + 0.5) * dp_;
-                wallOf.push_back(static_cast<int>(wi));
+                particles.patch[j] = wall.patch;
             }
         }
     }
@@ -462,11 +463,11 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
 ParticleSet BlockParticles::generate()
 {
     ParticleSet particles;
+    particles.patchNames = patchNames_;
     std::vector<int> regionOf;
-    std::vector<int> wallOf;
     fillRegions(particles, regionOf);
     removeWallOverlaps(particles, regionOf);
-    buildWalls(particles, wallOf);
+    buildWalls(particles);
     setInitialConditions(particles);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -519,6 +520,29 @@ void BlockParticles::printSummary(const ParticleSet& particles, std::ostream& ou
         out << "    " << std::left << std::setw(12) << phases_[ph].name << std::right
             << std::setw(10) << count[0] << std::setw(10) << count[1] << std::setw(10) << count[2]
             << "\n";
+    }
+    if (!particles.patchNames.empty())
+    {
+        // Per wall of `walls { }`: its wall row and dummy rows (a tank's sides together).
+        std::vector<std::size_t> wallCount(particles.patchNames.size(), 0);
+        std::vector<std::size_t> dummyCount(particles.patchNames.size(), 0);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.patch[i] != ParticleSet::noPatch)
+            {
+                const auto patch = static_cast<std::size_t>(particles.patch[i]);
+                ++(particles.kind[i] == ParticleKind::wall ? wallCount : dummyCount)[patch];
+            }
+        }
+        out << "    " << std::left << std::setw(12) << "patch" << std::right << std::setw(10) << ""
+            << std::setw(10) << "wall" << std::setw(10) << "dummy"
+            << "\n";
+        for (std::size_t patch = 0; patch < particles.patchNames.size(); ++patch)
+        {
+            out << "    " << std::left << std::setw(12) << particles.patchNames[patch] << std::right
+                << std::setw(10) << "" << std::setw(10) << wallCount[patch] << std::setw(10)
+                << dummyCount[patch] << "\n";
+        }
     }
     out << "Domain: " << show(domain_.min) << " to " << show(domain_.max);
     if (domain_.periodicX || domain_.periodicZ)

@@ -37,7 +37,7 @@ public:
 
     const Domain& domain() const { return domain_; }
 
-    /// Particles per phase and kind, domain bounds, dp.
+    /// Particles per phase and kind, boundary particles per patch, domain bounds, dp.
     void printSummary(const ParticleSet& particles, std::ostream& out) const;
 
 private:
@@ -51,7 +51,8 @@ private:
     };
     struct Wall
     {
-        word name;
+        word name;                 // a tank's sides are <tank>.bottom etc.
+        std::int32_t patch = 0;    // index of its entry in `walls { }`, shared by a tank's sides
         vector start, end, normal; // a straight wall surface, normal into the fluid
         vector velocity;
         int dummyRows = 2;
@@ -62,7 +63,7 @@ private:
     void readFluid(const Dictionary& dict);
     void readWalls(const Dictionary& dict);
     void fillRegions(ParticleSet& particles, std::vector<int>& regionOf) const;
-    void buildWalls(ParticleSet& particles, std::vector<int>& wallOf) const;
+    void buildWalls(ParticleSet& particles) const;
     void removeWallOverlaps(ParticleSet& particles, const std::vector<int>& regionOf) const;
     void setInitialConditions(ParticleSet& particles) const;
 
@@ -74,6 +75,7 @@ private:
     bool priority_ = false;
     std::vector<Region> regions_;
     std::vector<Wall> walls_;
+    std::vector<word> patchNames_; // the entries of `walls { }`, in order
     Domain domain_;
     bool domainGiven_ = false;
 };

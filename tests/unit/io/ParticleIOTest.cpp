@@ -1,4 +1,5 @@
-// VTK round trip: what writeParticles writes, readParticles gives back exactly.
+// VTK round trip: what writeParticles writes, readParticles gives back exactly; files from
+// before patches existed, and bad or missing files.
 
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/core/Error.hpp"
@@ -6,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -41,9 +43,45 @@ ParticleSet randomParticles(std::size_t n)
         particles.wallNormalZ[i] = uniform(random);
         particles.wallDistance[i] = uniform(random);
         particles.id[i] = static_cast<label>(1000000007LL * i);
+        // Fluid (kind 0) has no patch; the boundary particles cycle through the three walls.
+        particles.patch[i] =
+            i % 3 == 0 ? ParticleSet::noPatch : static_cast<std::int32_t>((i / 3) % 3);
     }
+    particles.patchNames = {"tank", "piston", "bed"};
     return particles;
 }
+
+/// A particles.vtp as written before patches existed (no `patch` array, no `patchNames`
+/// field data): one fluid particle and one wall particle, ASCII.
+const char* const fileWithoutPatches = R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+  <PolyData>
+    <FieldData>
+      <DataArray type="Float64" Name="TimeValue" NumberOfTuples="1" format="ascii">0.5</DataArray>
+    </FieldData>
+    <Piece NumberOfPoints="2" NumberOfVerts="2" NumberOfLines="0" NumberOfStrips="0" NumberOfPolys="0">
+      <PointData>
+        <DataArray type="Float64" Name="U" NumberOfComponents="3" format="ascii">1 0 2 0 0 0</DataArray>
+        <DataArray type="Float64" Name="p" format="ascii">100 200</DataArray>
+        <DataArray type="Float64" Name="rho" format="ascii">1000 1000</DataArray>
+        <DataArray type="Float64" Name="mass" format="ascii">0.1 0.1</DataArray>
+        <DataArray type="Float64" Name="wallNormal" NumberOfComponents="3" format="ascii">0 0 0 0 0 1</DataArray>
+        <DataArray type="Float64" Name="wallDistance" format="ascii">0 0.005</DataArray>
+        <DataArray type="UInt8" Name="phase" format="ascii">0 0</DataArray>
+        <DataArray type="UInt8" Name="kind" format="ascii">0 1</DataArray>
+        <DataArray type="Int64" Name="id" format="ascii">0 1</DataArray>
+      </PointData>
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">0.1 0 0.2 0.3 0 -0.005</DataArray>
+      </Points>
+      <Verts>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">1 2</DataArray>
+      </Verts>
+    </Piece>
+  </PolyData>
+</VTKFile>
+)";
 } // namespace
 
 TEST(ParticleIO, RoundTripGivesIdenticalArrays)
@@ -61,6 +99,8 @@ TEST(ParticleIO, RoundTripGivesIdenticalArrays)
     EXPECT_EQ(read.phase, written.phase);
     EXPECT_EQ(read.kind, written.kind);
     EXPECT_EQ(read.id, written.id);
+    EXPECT_EQ(read.patch, written.patch);
+    EXPECT_EQ(read.patchNames, written.patchNames);
     // Nothing but the file itself is left in the folder (the temporary was renamed).
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
     fs::remove_all(dir);
@@ -78,6 +118,75 @@ TEST(ParticleIO, FileIsCompressedAppendedBinaryWithNamedArrays)
          {"U", "p", "rho", "mass", "phase", "kind", "id", "wallNormal", "wallDistance"})
     {
         EXPECT_NE(text.find("Name=\"" + std::string(name) + "\""), std::string::npos) << name;
+    }
+    EXPECT_NE(text.find("type=\"Int32\" Name=\"patch\""), std::string::npos);
+    // The names are field data (one set for the file), beside TimeValue.
+    const auto fieldData = text.find("<FieldData>");
+    const auto names = text.find("type=\"String\" Name=\"patchNames\"");
+    ASSERT_NE(fieldData, std::string::npos);
+    ASSERT_NE(names, std::string::npos);
+    EXPECT_LT(fieldData, names);
+    EXPECT_LT(names, text.find("</FieldData>"));
+    fs::remove_all(dir);
+}
+
+// Particles without walls (no patch names, every patch noPatch) read back the same.
+TEST(ParticleIO, RoundTripWithoutPatches)
+{
+    const fs::path dir = freshDirectory("nopatches");
+    ParticleSet written = randomParticles(20);
+    written.patchNames.clear();
+    std::fill(written.patch.begin(), written.patch.end(), ParticleSet::noPatch);
+    const std::string path = (dir / "particles.vtp").string();
+    writeParticles(path, written, 0);
+    const ParticleSet read = readParticles(path);
+    EXPECT_EQ(read.patch, written.patch);
+    EXPECT_TRUE(read.patchNames.empty());
+    fs::remove_all(dir);
+}
+
+// A file from before patches existed reads without error: patch noPatch for every particle,
+// no patch names, and the other arrays as written.
+TEST(ParticleIO, FileWithoutPatchesReadsWithNoPatch)
+{
+    const fs::path dir = freshDirectory("oldfile");
+    const std::string path = (dir / "particles.vtp").string();
+    writeTextAtomically(path, fileWithoutPatches);
+    scalar time = -1;
+    const ParticleSet read = readParticles(path, &time);
+    EXPECT_EQ(time, 0.5);
+    ASSERT_EQ(read.size(), 2u);
+    EXPECT_EQ(read.patch, (std::vector<std::int32_t>{ParticleSet::noPatch, ParticleSet::noPatch}));
+    EXPECT_TRUE(read.patchNames.empty());
+    EXPECT_EQ(read.kind, (std::vector<ParticleKind>{ParticleKind::fluid, ParticleKind::wall}));
+    EXPECT_EQ(read.x, (std::vector<scalar>{0.1, 0.3}));
+    EXPECT_EQ(read.wallDistance, (std::vector<scalar>{0, 0.005}));
+    fs::remove_all(dir);
+}
+
+// A patch index beyond patchNames is a FatalError naming the file, the particle id and the
+// valid patches.
+TEST(ParticleIO, PatchOutsideThePatchNamesIsAClearError)
+{
+    const fs::path dir = freshDirectory("badpatch");
+    ParticleSet written = randomParticles(10);
+    written.patch[4] = 3; // patchNames holds 3 names: 0 to 2
+    const std::string path = (dir / "particles.vtp").string();
+    writeParticles(path, written, 0);
+    try
+    {
+        readParticles(path);
+        FAIL() << "expected an error";
+    }
+    catch (const FatalError& error)
+    {
+        const std::string message = error.what();
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find("particle id " + std::to_string(written.id[4]) + " has patch 3"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("-1 (no patch), 0 (tank), 1 (piston), 2 (bed)"), std::string::npos)
+            << message;
     }
     fs::remove_all(dir);
 }

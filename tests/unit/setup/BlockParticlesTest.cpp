@@ -1,5 +1,5 @@
-// blockParticles set-up: lattices, polygons, tank and plate walls, masses and phases, initial
-// conditions, overlap handling and the errors of system/blockParticlesDict.
+// blockParticles set-up: lattices, polygons, tank and plate walls and their patches, masses and
+// phases, initial conditions, overlap handling and the errors of system/blockParticlesDict.
 
 #include "../dictionary/DictionaryTestSupport.hpp"
 
@@ -107,6 +107,69 @@ std::string tankDict(int dummyRows, const std::string& open)
            "fluid { water { type box; min (0 0); max (0.2 0.1); phase water; } }\n"
            "walls { tank { type tank; min (0 0); max (0.2 0.3); open (" +
            open + "); dummyRows " + std::to_string(dummyRows) + "; } }\n";
+}
+
+/// Particles of the kind in the patch.
+std::size_t countInPatch(const ParticleSet& p, ParticleKind kind, std::int32_t patch)
+{
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        n += p.kind[i] == kind && p.patch[i] == patch;
+    }
+    return n;
+}
+
+/// Water in an open-top tank of 20 x 30 cells (dummyRows 2) under a 10-cell plate 'baffle'
+/// (dummyRows 1) whose surface is at z = 0.15, the water's top at `waterTop`.
+std::string tankAndBaffleDict(const std::string& waterTop, const std::string& overlap = "error")
+{
+    return "dp 0.01;\noverlap " + overlap +
+           ";\n"
+           "fluid { water { type box; min (0 0); max (0.2 " +
+           waterTop +
+           "); phase water; } }\n"
+           "walls\n{\n"
+           "    tank   { type tank; min (0 0); max (0.2 0.3); dummyRows 2; }\n"
+           "    baffle { type plate; start (0.05 0.15); end (0.15 0.15); normal (0 1); "
+           "dummyRows 1; }\n"
+           "}\n";
+}
+
+/// Patches of the tank-and-baffle case: names in the order of `walls { }`; the tank's three
+/// sides (corner fill included) are patch 0 with the counts of tankCounts, the baffle's rows
+/// patch 1 at z = 0.145 (wall) and 0.135 (dummy) over x in (0.05, 0.15); fluid has no patch.
+void expectTankAndBafflePatches(const ParticleSet& p)
+{
+    ASSERT_EQ(p.patchNames, (std::vector<std::string>{"tank", "baffle"}));
+    const std::int32_t tank = p.patchIndex("tank");
+    const std::int32_t baffle = p.patchIndex("baffle");
+    const auto [tankWall, tankDummy] = tankCounts(20, 30, 2, true, false, true, true);
+    EXPECT_EQ(countInPatch(p, ParticleKind::wall, tank), tankWall);
+    EXPECT_EQ(countInPatch(p, ParticleKind::dummy, tank), tankDummy);
+    EXPECT_EQ(countInPatch(p, ParticleKind::wall, baffle), 10u);
+    EXPECT_EQ(countInPatch(p, ParticleKind::dummy, baffle), 10u);
+    EXPECT_EQ(p.countInPatch(tank) + p.countInPatch(baffle) + p.countInPatch(ParticleSet::noPatch),
+              p.size());
+    EXPECT_EQ(p.countInPatch(ParticleSet::noPatch), countOf(p, ParticleKind::fluid));
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const std::string at = "(" + std::to_string(p.x[i]) + " " + std::to_string(p.z[i]) + ")";
+        if (p.kind[i] == ParticleKind::fluid)
+        {
+            EXPECT_EQ(p.patch[i], ParticleSet::noPatch) << at;
+        }
+        else if (p.patch[i] == baffle)
+        {
+            EXPECT_TRUE(p.x[i] > 0.05 && p.x[i] < 0.15) << at;
+            EXPECT_NEAR(p.z[i], p.kind[i] == ParticleKind::wall ? 0.145 : 0.135, 1e-12) << at;
+        }
+        else
+        {
+            EXPECT_EQ(p.patch[i], tank) << at;
+            EXPECT_TRUE(p.x[i] < 0 || p.x[i] > 0.2 || p.z[i] < 0) << at;
+        }
+    }
 }
 
 /// Smallest distance between two particles (brute force).
@@ -468,6 +531,35 @@ TEST(BlockParticles, SlantedPlateFollowsItsTangentAndNormal)
         EXPECT_DOUBLE_EQ(p.mass[j], 1000 * dp * dp);
         ++i;
     }
+}
+
+// Each wall of `walls { }` is a patch of that name: a tank's sides share the tank's, a plate has
+// its own; every boundary particle carries its wall's patch, every fluid particle none.
+TEST(BlockParticles, BoundaryParticlesCarryTheirWallsPatch)
+{
+    const auto result = generate(tankAndBaffleDict("0.1"));
+    EXPECT_EQ(countOf(result.particles, ParticleKind::fluid), 200u);
+    expectTankAndBafflePatches(result.particles);
+}
+
+// Water reaching over the baffle: refused naming the wall; with priority the 2 x 10 water
+// particles in the baffle's rows are dropped (the reordering of removeWallOverlaps), and every
+// particle left keeps its patch: boundary particles their wall's, water none.
+TEST(BlockParticles, OverlapPriorityKeepsTheSurvivorsPatches)
+{
+    EXPECT_TRUE(contains(errorOf(tankAndBaffleDict("0.2")), "overlaps wall 'baffle'"));
+    const auto result = generate(tankAndBaffleDict("0.2", "priority"));
+    EXPECT_EQ(countOf(result.particles, ParticleKind::fluid), 400u - 20u);
+    expectTankAndBafflePatches(result.particles);
+}
+
+// Without walls there are no patches and no particle has one.
+TEST(BlockParticles, NoWallsMeansNoPatches)
+{
+    const auto result =
+        generate("dp 0.1;\nfluid { b { type box; min (0 0); max (1 1); phase water; } }\n");
+    EXPECT_TRUE(result.particles.patchNames.empty());
+    EXPECT_EQ(result.particles.countInPatch(ParticleSet::noPatch), result.particles.size());
 }
 
 // ---- initial conditions ------------------------------------------------------------------
