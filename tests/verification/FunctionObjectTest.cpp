@@ -1,0 +1,80 @@
+// Function objects in a real run: the hydrostatic tank's `energy` (phaseTotals) writes
+// postProcessing/energy/<startTime>/phaseTotals.dat, and a restarted run writes into the
+// folder of its own start time, leaving the first run's record as it was.
+
+#include "TutorialCase.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using ISPH::testing::TutorialCase;
+
+namespace
+{
+
+/// The data lines of a .dat file: one row of numbers each (comment lines skipped).
+std::vector<std::vector<double>> readRows(const std::string& path)
+{
+    std::ifstream in(path);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream values(line);
+        rows.emplace_back();
+        for (double value; values >> value;)
+        {
+            rows.back().push_back(value);
+        }
+    }
+    return rows;
+}
+
+} // namespace
+
+// Columns: time, then mass, momentum x and z, kinetic and potential energy of the water.
+// The mass is conserved exactly (to 1e-12 relative); water at rest keeps its kinetic energy
+// below 1e-6 of its potential energy (max |u| stays below 1.4e-3 m/s, the still-tank test);
+// lines every executeInterval = 10 steps of 1e-3 s.
+TEST(FunctionObjects, PhaseTotalsRecordsAndRestartsInANewStartTimeFolder)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    tutorial.set("system/controlDict", "endTime", "0.1");
+    tutorial.set("system/controlDict", "writeInterval", "0.05");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    tutorial.set("system/controlDict", "endTime", "0.2");
+    std::rename(tutorial.path("log.ispHMudFoam").c_str(), tutorial.path("log.first").c_str());
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+
+    const std::string first = tutorial.path("postProcessing/energy/0/phaseTotals.dat");
+    const std::string second = tutorial.path("postProcessing/energy/0.1/phaseTotals.dat");
+    EXPECT_NE(tutorial.text("postProcessing/energy/0/phaseTotals.dat").find("water:kinetic [J/m]"),
+              std::string::npos);
+    const auto before = readRows(first);
+    const auto after = readRows(second);
+    ASSERT_EQ(before.size(), 10u); // steps 10, 20, ..., 100
+    ASSERT_EQ(after.size(), 10u);
+    EXPECT_NEAR(before.front()[0], 0.01, 1e-9);
+    EXPECT_NEAR(before.back()[0], 0.1, 1e-9);
+    EXPECT_NEAR(after.front()[0], 0.11, 1e-9);
+    EXPECT_NEAR(after.back()[0], 0.2, 1e-9);
+    for (const auto* rows : {&before, &after})
+    {
+        for (const auto& row : *rows)
+        {
+            ASSERT_EQ(row.size(), 6u);
+            EXPECT_NEAR(row[1], before.front()[1], 1e-12 * before.front()[1]);
+            EXPECT_LT(row[4], 1e-6 * row[5]);
+        }
+    }
+}
