@@ -53,7 +53,8 @@ std::ofstream& FunctionObject::openFile(const std::string& fileName,
     return *files_.back();
 }
 
-FunctionObjectList::FunctionObjectList(const Case& runCase, const Phases& phases, scalar startTime)
+FunctionObjectList::FunctionObjectList(const Case& runCase, const Phases& phases,
+                                       const Discretisation& discretisation, scalar startTime)
 {
     const Dictionary& functions = runCase.controlDict().subDictOrEmpty("functions");
     for (const std::string& name : functions.toc())
@@ -63,8 +64,8 @@ FunctionObjectList::FunctionObjectList(const Case& runCase, const Phases& phases
             functions.error(name,
                             "expected a function object, e.g. " + name + " { type phaseTotals; }");
         }
-        functions_.push_back(
-            FunctionObject::New({name, functions.subDict(name), runCase, phases, startTime}));
+        functions_.push_back(FunctionObject::New(
+            {name, functions.subDict(name), runCase, phases, discretisation, startTime}));
     }
 }
 

@@ -15,6 +15,7 @@
 #include "ISPH/fields/ParticleFields.hpp"
 #include "ISPH/particles/ParticleSet.hpp"
 #include "ISPH/particles/Phases.hpp"
+#include "ISPH/sph/Discretisation.hpp"
 
 #include <fstream>
 #include <memory>
@@ -41,6 +42,7 @@ struct FunctionObjectSetup
     const Dictionary& dict; // its sub-dictionary
     const Case& runCase;
     const Phases& phases;
+    const Discretisation& discretisation;
     scalar startTime; // of this run: names the output folder
 };
 
@@ -80,7 +82,8 @@ using FunctionObjectRegistry = Registry<FunctionObject, const FunctionObjectSetu
 class FunctionObjectList
 {
 public:
-    FunctionObjectList(const Case& runCase, const Phases& phases, scalar startTime);
+    FunctionObjectList(const Case& runCase, const Phases& phases,
+                       const Discretisation& discretisation, scalar startTime);
 
     /// After a step (the step's index counts from the start of the run).
     void execute(const FlowState& state, long stepIndex);

@@ -105,7 +105,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
                report_.addStage("corrector")};
     models_ =
         std::make_unique<ParticleModels>(solution_, discretisation_, domain_, particles_, report_);
-    functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, time_);
+    functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
 
     schemes_.reportUnused(std::cerr);
     solution_.reportUnused(std::cerr);
