@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -302,41 +303,66 @@ std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const ParticleSe
 }
 } // namespace
 
-// SIGINT stops the run cleanly: exit status 0, the current state written as a time folder,
-// and `startFrom latestTime` continues it to the same state as an uninterrupted run (positions
-// within 1e-9 m, velocities within 1e-9 m/s).
-TEST(SolverVerification, InterruptAndRestartGiveTheUninterruptedResult)
+// A run stopped after a chosen number of steps (ispHMudFoam -steps N) and continued with
+// `startFrom latestTime` reaches the state of the uninterrupted run exactly (positions and
+// velocities equal to the last bit), whatever the step it stopped at: before, at and after
+// a reordering step (every 20 steps) and in between.
+TEST(SolverVerification, RestartFromAnyStepGivesTheUninterruptedResult)
 {
-    // Both runs write only at the end, so that both take the same time steps.
-    TutorialCase uninterrupted("verification/taylorGreen");
-    uninterrupted.set("system/controlDict", "endTime", "1");
-    uninterrupted.set("system/controlDict", "writeInterval", "1");
-    ASSERT_NO_FATAL_FAILURE(runCase(uninterrupted));
+    auto taylorGreen = []
+    {
+        auto tutorial = std::make_unique<TutorialCase>("verification/taylorGreen");
+        tutorial->set("system/controlDict", "endTime", "0.2"); // 100 steps of 2e-3 s
+        tutorial->set("system/controlDict", "writeInterval", "1");
+        return tutorial;
+    };
+    const auto uninterrupted = taylorGreen();
+    ASSERT_NO_FATAL_FAILURE(runCase(*uninterrupted));
+    const ParticleSet reference = readTime(*uninterrupted, "0.2");
+    for (const int stopStep : {19, 20, 21, 57})
+    {
+        const auto interrupted = taylorGreen();
+        ASSERT_EQ(interrupted->run("blockParticles"), 0);
+        ASSERT_EQ(interrupted->run("ispHMudFoam", "-case '" + interrupted->path() + "' -steps " +
+                                                      std::to_string(stopStep)),
+                  0)
+            << interrupted->log("ispHMudFoam");
+        EXPECT_NE(interrupted->log("ispHMudFoam").find("Stopped after the -steps limit"),
+                  std::string::npos);
+        ASSERT_EQ(interrupted->times().size(), 2u);
+        ASSERT_EQ(interrupted->run("ispHMudFoam"), 0) << interrupted->log("ispHMudFoam");
+        const auto [position, velocity] = stateDifference(reference, readTime(*interrupted, "0.2"));
+        std::printf("stopped after step %d (t = %g s); restart differs by %.2e m, %.2e m/s\n",
+                    stopStep, interrupted->times()[1].value, position, velocity);
+        EXPECT_EQ(position, 0) << "stopped after step " << stopStep;
+        EXPECT_EQ(velocity, 0) << "stopped after step " << stopStep;
+    }
+}
 
-    TutorialCase interrupted("verification/taylorGreen");
-    interrupted.set("system/controlDict", "endTime", "1");
-    interrupted.set("system/controlDict", "writeInterval", "1");
-    ASSERT_EQ(interrupted.run("blockParticles"), 0);
+// SIGINT stops the run cleanly: exit status 0, "Stopped by signal", and the current state
+// written as a readable time folder before endTime. (Where it stops depends on when the
+// signal arrives; the restart from any step is the test above.)
+TEST(SolverVerification, SignalStopsTheRunCleanly)
+{
+    TutorialCase tutorial("verification/taylorGreen");
+    tutorial.set("system/controlDict", "endTime", "100");
+    tutorial.set("system/controlDict", "writeInterval", "100");
+    tutorial.set("system/controlDict", "progressInterval", "0");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0);
+    // The signal is sent once the log shows a progress line (the run is in its time loop).
+    const std::string log = tutorial.path("log.ispHMudFoam");
     const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/ispHMudFoam -case " +
-                                interrupted.path() + " > " + interrupted.path("log.ispHMudFoam") +
-                                " 2>&1 & pid=$!; sleep 2; kill -INT $pid; wait $pid";
-    ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << interrupted.log("ispHMudFoam");
-    EXPECT_NE(interrupted.log("ispHMudFoam").find("Stopped by signal"), std::string::npos)
-        << interrupted.log("ispHMudFoam");
-    const auto times = interrupted.times();
-    ASSERT_GE(times.size(), 2u) << "no time folder written at the interrupt";
-    const scalar stoppedAt = times.back().value;
-    ASSERT_GT(stoppedAt, 0);
-    ASSERT_LT(stoppedAt, 1.0) << "the run ended before it was interrupted";
-    readTime(interrupted, times.back().name); // the interrupted state reads back
-
-    ASSERT_EQ(interrupted.run("ispHMudFoam"), 0) << interrupted.log("ispHMudFoam");
-    const auto [position, velocity] =
-        stateDifference(readTime(uninterrupted, "1"), readTime(interrupted, "1"));
-    std::printf("interrupted at t = %g s; restart differs by %.2e m, %.2e m/s\n", stoppedAt,
-                position, velocity);
-    EXPECT_LE(position, 1e-9);
-    EXPECT_LE(velocity, 1e-9);
+                                tutorial.path() + " > " + log +
+                                " 2>&1 & pid=$!; for i in $(seq 600); do grep -q '^Time = ' " +
+                                log + " && break; sleep 0.1; done; kill -INT $pid; wait $pid";
+    ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << tutorial.log("ispHMudFoam");
+    EXPECT_NE(tutorial.log("ispHMudFoam").find("Stopped by signal"), std::string::npos)
+        << tutorial.log("ispHMudFoam");
+    const auto times = tutorial.times();
+    ASSERT_EQ(times.size(), 2u) << "no time folder written at the interrupt";
+    EXPECT_GT(times.back().value, 0);
+    EXPECT_LT(times.back().value, 100);
+    EXPECT_NO_THROW(readTime(tutorial, times.back().name));
 }
 
 // A run that blows up (dam break with a fixed step of 0.01 s, ten times eq. 11's) exits

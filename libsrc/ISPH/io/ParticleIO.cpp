@@ -105,7 +105,7 @@ std::vector<std::string> readPatchNames(vtkFieldData* fieldData, const std::stri
 } // namespace
 
 void writeParticles(const std::string& path, const ParticleSet& particles, scalar time,
-                    const std::vector<OutputField>& extra)
+                    const std::vector<OutputField>& extra, long timeIndex)
 {
     const auto n = static_cast<vtkIdType>(particles.size());
     vtkNew<vtkPolyData> poly;
@@ -168,6 +168,10 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
     timeValue->SetName("TimeValue");
     timeValue->InsertNextValue(time);
     poly->GetFieldData()->AddArray(timeValue);
+    vtkNew<vtkLongLongArray> timeIndexValue;
+    timeIndexValue->SetName("TimeIndex");
+    timeIndexValue->InsertNextValue(timeIndex);
+    poly->GetFieldData()->AddArray(timeIndexValue);
     vtkNew<vtkStringArray> patchNames;
     patchNames->SetName("patchNames");
     for (const auto& name : particles.patchNames)
@@ -192,7 +196,7 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
                     });
 }
 
-ParticleSet readParticles(const std::string& path, scalar* time)
+ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex)
 {
     if (!std::filesystem::exists(path))
     {
@@ -230,6 +234,13 @@ ParticleSet readParticles(const std::string& path, scalar* time)
         {
             *time = stored->GetComponent(0, 0);
         }
+    }
+    if (timeIndex)
+    {
+        vtkDataArray* stored = poly->GetFieldData()->GetArray("TimeIndex");
+        *timeIndex = stored && stored->GetNumberOfTuples() > 0
+                         ? static_cast<long>(stored->GetComponent(0, 0))
+                         : 0;
     }
     ParticleSet particles;
     particles.resize(static_cast<std::size_t>(n));

@@ -19,17 +19,20 @@ struct OutputField
 
 /// Writes the particles to `path` atomically. Points are (x, 0, z) so that ParaView shows
 /// the vertical plane; arrays: U (u, 0, w), p, rho, mass, phase, kind, id, patch (Int32),
-/// wallNormal, wallDistance, plus `extra`. `time` is stored as the field-data array TimeValue
-/// and the patch names as the field-data string array patchNames.
+/// wallNormal, wallDistance, plus `extra`. `time` is stored as the field-data array TimeValue,
+/// `timeIndex` (the number of steps the run has taken to `time`, which a restart continues)
+/// as TimeIndex, and the patch names as the field-data string array patchNames.
 void writeParticles(const std::string& path, const ParticleSet& particles, scalar time,
-                    const std::vector<OutputField>& extra = {});
+                    const std::vector<OutputField>& extra = {}, long timeIndex = 0);
 
 /// Reads a file written by writeParticles. Throws FatalError naming the file when it is
 /// missing, unreadable or lacks an array, and naming the particle id when its patch is outside
 /// patchNames. A file without patch and patchNames (written before they existed) reads with
 /// patch noPatch everywhere and no patch names. `time`, when given, receives the stored
-/// TimeValue (unchanged when the file has none).
-ParticleSet readParticles(const std::string& path, scalar* time = nullptr);
+/// TimeValue (unchanged when the file has none), `timeIndex` the stored TimeIndex (0 when the
+/// file has none).
+ParticleSet readParticles(const std::string& path, scalar* time = nullptr,
+                          long* timeIndex = nullptr);
 
 /// Rewrites <caseDir>/particles.pvd atomically listing every time folder of the case that
 /// holds particles.vtp, in time order.

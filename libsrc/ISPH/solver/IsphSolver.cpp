@@ -80,7 +80,9 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     // Start time folder.
     const TimeFolder start = runCase.startFolder();
     time_ = start.value;
-    particles_ = readParticles(runCase.path(start.name + "/particles.vtp"), &time_);
+    // The step count continues with the restart: what happens every N steps (reordering,
+    // function objects) happens at the same steps as in an uninterrupted run.
+    particles_ = readParticles(runCase.path(start.name + "/particles.vtp"), &time_, &stepIndex_);
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
         if (particles_.phase[i] >= phases_.size())
@@ -393,13 +395,13 @@ void IsphSolver::write()
     extrapolateBoundaryPressure(*neighbours_, particles_, g_, output.p);
     const std::vector<scalar> surface(fields_.freeSurface.begin(), fields_.freeSurface.end());
     writeParticles(case_.path(name + "/particles.vtp"), output, time_,
-                   {{"freeSurface", &surface}, {"numberDensity", &fields_.sigma}});
+                   {{"freeSurface", &surface}, {"numberDensity", &fields_.sigma}}, stepIndex_);
     writeCollection(case_.root());
     functions_->write();
     log_ << "Wrote time " << name << std::endl;
 }
 
-void IsphSolver::run()
+void IsphSolver::run(long stepLimit)
 {
     stopRequested = false;
     auto previousInt = std::signal(SIGINT, onSignal);
@@ -409,6 +411,7 @@ void IsphSolver::run()
     WriteSchedule schedule(control, time_);
     const scalar eps = schedule.tolerance();
     const StageId functionStage = functions_->size() ? report_.addStage("function objects") : -1;
+    const long lastStep = stepLimit > 0 ? stepIndex_ + stepLimit : -1;
     while (time_ < endTime - eps)
     {
         scalar dt = std::min(nextDeltaT(), endTime - time_);
@@ -425,15 +428,17 @@ void IsphSolver::run()
             auto timer = report_.time(functionStage);
             functions_->execute({particles_, fields_, phases_, g_, time_}, stepIndex_);
         }
-        if (schedule.stepDone(time_) || stopRequested || time_ >= endTime - eps)
+        const bool limitReached = stepIndex_ == lastStep;
+        if (schedule.stepDone(time_) || stopRequested || limitReached || time_ >= endTime - eps)
         {
             write();
             schedule.written();
         }
-        if (stopRequested)
+        if (stopRequested || limitReached)
         {
-            log_ << "Stopped by signal at time " << time_
-                 << "; continue with startFrom latestTime\n";
+            log_ << "Stopped " << (stopRequested ? "by signal" : "after the -steps limit")
+                 << " at time " << time_ << " (step " << stepIndex_
+                 << "); continue with startFrom latestTime\n";
             break;
         }
     }

@@ -9,6 +9,7 @@
 #include "ISPH/boundaries/FreeSurface.hpp"
 #include "ISPH/case/Case.hpp"
 #include "ISPH/case/Domain.hpp"
+#include "ISPH/case/RunReport.hpp"
 #include "ISPH/fields/ParticleFields.hpp"
 #include "ISPH/fields/StepScratch.hpp"
 #include "ISPH/functionObjects/FunctionObject.hpp"
@@ -17,7 +18,6 @@
 #include "ISPH/particles/ParticleSet.hpp"
 #include "ISPH/particles/Phases.hpp"
 #include "ISPH/pressure/PressurePoissonEquation.hpp"
-#include "ISPH/case/RunReport.hpp"
 #include "ISPH/solver/TimeStepControl.hpp"
 #include "ISPH/sph/Discretisation.hpp"
 
@@ -34,10 +34,11 @@ public:
     /// Reads the case; every dictionary error is thrown as FatalError.
     IsphSolver(const Case& runCase, std::ostream& log);
 
-    /// Runs to endTime (or until SIGINT/SIGTERM, when the current state is written first).
-    /// Throws FatalError with a diagnosis when the run blows up; the time folders written
-    /// before stay intact.
-    void run();
+    /// Runs to endTime, or until SIGINT/SIGTERM or after `stepLimit` steps (0: no limit),
+    /// when the current state is written first. The time folders carry the step count, so
+    /// that a restart continues the uninterrupted run exactly. Throws FatalError with a
+    /// diagnosis when the run blows up; the time folders written before stay intact.
+    void run(long stepLimit = 0);
 
     /// One time step of size dt (public for tests and benchmarks).
     void step(scalar dt);
