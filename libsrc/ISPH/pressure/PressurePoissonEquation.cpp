@@ -197,7 +197,9 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
                 continue;
             }
             const scalar volume = 1 / fields.sigma[j];
-            const scalar share = 2 * fields.mu[j] / std::max(fields.mu[i] + fields.mu[j], 1e-300);
+            // Eq. 8's viscosity weight; an inviscid pair (mu = 0) takes the plain average.
+            const scalar muSum = fields.mu[i] + fields.mu[j];
+            const scalar share = muSum > 0 ? 2 * fields.mu[j] / muSum : 1.0;
             const scalar c = volume * list.dWdr[k] / list.r[k]; // grad W = c (dx, dz)
             const scalar du = share * (u[j] - u[i]);
             const scalar dw = share * (w[j] - w[i]);

@@ -235,11 +235,16 @@ struct AssembledPatch
 };
 
 /// setSource's row -div(u)/(dt sigma_i) for the velocity (u, w)(x, z), compared with the exact
-/// divergence at the rows selected by `checked(assembled, i)`.
+/// divergence at the rows selected by `checked(assembled, i)`; `inviscid` sets mu = 0.
 template <class Velocity, class Divergence, class Checked>
-WorstError divergenceError(Velocity velocity, Divergence divergence, Checked checked)
+WorstError divergenceError(Velocity velocity, Divergence divergence, Checked checked,
+                           bool inviscid = false)
 {
     AssembledPatch assembled;
+    if (inviscid)
+    {
+        std::fill(assembled.patch.fields.mu.begin(), assembled.patch.fields.mu.end(), 0.0);
+    }
     const LatticePatch& patch = assembled.patch;
     const scalar dt = 1e-3;
     const std::vector<scalar> u =
@@ -441,6 +446,19 @@ TEST(OperatorDivergence, LinearVelocityIsExactInEveryRow)
             return vector{0.7 + 0.3 * x + 0.1 * z, -0.4 - 0.2 * x + 0.5 * z};
         },
         [](scalar, scalar) { return 0.8; }, everyRow);
+    EXPECT_EQ(error.count(), 22u * 22u);
+    EXPECT_LT(error.relative(), 1e-12);
+}
+
+// The same for an inviscid fluid (nu 0): eq. 8's viscosity weight 2 mu_j / (mu_i + mu_j) is
+// 0/0 there and must fall back to the plain average (it gave a zero source before).
+TEST(OperatorDivergence, LinearVelocityOfAnInviscidFluidIsExact)
+{
+    const auto error = divergenceError(
+        [](scalar x, scalar z) {
+            return vector{0.7 + 0.3 * x + 0.1 * z, -0.4 - 0.2 * x + 0.5 * z};
+        },
+        [](scalar, scalar) { return 0.8; }, everyRow, true);
     EXPECT_EQ(error.count(), 22u * 22u);
     EXPECT_LT(error.relative(), 1e-12);
 }
