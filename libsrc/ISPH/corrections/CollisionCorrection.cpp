@@ -1,5 +1,7 @@
 #include "ISPH/corrections/CollisionCorrection.hpp"
 
+#include "ISPH/corrections/PairwiseVelocityChange.hpp"
+
 #include "ISPH/dictionary/Dictionary.hpp"
 
 namespace ISPH
@@ -31,46 +33,29 @@ CollisionCorrection::CollisionCorrection(const Dictionary& dict, scalar dp)
 void CollisionCorrection::correctVelocity(StepContext& step)
 {
     const NeighbourList& list = step.neighbours;
-    ParticleSet& particles = step.particles;
-    const auto n = static_cast<long>(particles.size());
-    changeX_.resize(particles.size());
-    changeZ_.resize(particles.size());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        changeX_[i] = 0;
-        changeZ_[i] = 0;
-        if (particles.kind[i] != ParticleKind::fluid)
-        {
-            continue;
-        }
-        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+    const ParticleSet& particles = step.particles;
+    applyPairwiseVelocityChange(
+        step, 1.0, changeX_, changeZ_,
+        [&](std::size_t i, int k, scalar* change)
         {
             if (list.r[k] >= distance_ || list.r[k] <= 0)
             {
-                continue;
+                return;
             }
             const int j = list.neighbour[k];
             const scalar approach = (particles.u[i] - particles.u[j]) * list.dx[k] +
                                     (particles.w[i] - particles.w[j]) * list.dz[k];
             if (approach >= 0)
             {
-                continue;
+                return;
             }
             const scalar ratio = particles.kind[j] == ParticleKind::fluid
                                      ? particles.mass[j] / (particles.mass[i] + particles.mass[j])
                                      : 1.0;
             const scalar c = ratio * (1 + restitution_) * approach / (list.r[k] * list.r[k]);
-            changeX_[i] -= c * list.dx[k];
-            changeZ_[i] -= c * list.dz[k];
-        }
-    }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        particles.u[i] += changeX_[i];
-        particles.w[i] += changeZ_[i];
-    }
+            change[0] -= c * list.dx[k];
+            change[1] -= c * list.dz[k];
+        });
 }
 
 } // namespace ISPH

@@ -1,5 +1,7 @@
 #include "ISPH/corrections/XSPHCorrection.hpp"
 
+#include "ISPH/corrections/PairwiseVelocityChange.hpp"
+
 #include "ISPH/dictionary/Dictionary.hpp"
 
 namespace ISPH
@@ -26,38 +28,21 @@ XSPHCorrection::XSPHCorrection(const Dictionary& dict)
 void XSPHCorrection::correctVelocity(StepContext& step)
 {
     const NeighbourList& list = step.neighbours;
-    ParticleSet& particles = step.particles;
-    const auto n = static_cast<long>(particles.size());
-    changeX_.resize(particles.size());
-    changeZ_.resize(particles.size());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        changeX_[i] = 0;
-        changeZ_[i] = 0;
-        if (particles.kind[i] != ParticleKind::fluid)
-        {
-            continue;
-        }
-        for (int k = list.start[i]; k < list.start[i + 1]; ++k)
-        {
-            const int j = list.neighbour[k];
-            if (particles.kind[j] != ParticleKind::fluid)
-            {
-                continue;
-            }
-            const scalar c =
-                2 * particles.mass[j] / (particles.rho[i] + particles.rho[j]) * list.W[k];
-            changeX_[i] += c * (particles.u[j] - particles.u[i]);
-            changeZ_[i] += c * (particles.w[j] - particles.w[i]);
-        }
-    }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        particles.u[i] += coefficient_ * changeX_[i];
-        particles.w[i] += coefficient_ * changeZ_[i];
-    }
+    const ParticleSet& particles = step.particles;
+    applyPairwiseVelocityChange(step, coefficient_, changeX_, changeZ_,
+                                [&](std::size_t i, int k, scalar* change)
+                                {
+                                    const int j = list.neighbour[k];
+                                    if (particles.kind[j] != ParticleKind::fluid)
+                                    {
+                                        return;
+                                    }
+                                    const scalar c = 2 * particles.mass[j] /
+                                                     (particles.rho[i] + particles.rho[j]) *
+                                                     list.W[k];
+                                    change[0] += c * (particles.u[j] - particles.u[i]);
+                                    change[1] += c * (particles.w[j] - particles.w[i]);
+                                });
 }
 
 } // namespace ISPH
