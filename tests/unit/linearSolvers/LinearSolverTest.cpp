@@ -4,6 +4,7 @@
 
 #include "ISPH/core/Error.hpp"
 #include "ISPH/linearSolvers/BiCGSTABSolver.hpp"
+#include "ISPH/linearSolvers/BoomerAMGSolver.hpp"
 #include "ISPH/linearSolvers/CGSolver.hpp"
 #include "ISPH/linearSolvers/SORSolver.hpp"
 
@@ -146,6 +147,13 @@ void expectSolution(const LinearSolver& solver, const SparseMatrix& A, const Eig
     }
 }
 
+std::unique_ptr<LinearSolver> boomerAMG(const word& krylov)
+{
+    BoomerAMGSolver::Settings settings;
+    settings.krylov = krylov;
+    return std::make_unique<BoomerAMGSolver>(tolerance, maxIter, settings);
+}
+
 class PoissonSolvers : public ::testing::TestWithParam<SolverCase>
 {
 protected:
@@ -215,8 +223,32 @@ INSTANTIATE_TEST_SUITE_P(
         SolverCase{"BiCGSTABJacobi",
                    [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "Jacobi"); }},
         SolverCase{"BiCGSTABILUT",
-                   [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "ILUT"); }}),
+                   [] { return std::make_unique<BiCGSTABSolver>(tolerance, maxIter, "ILUT"); }},
+        SolverCase{"BoomerAMGBiCGSTAB", [] { return boomerAMG("BiCGSTAB"); }},
+        SolverCase{"BoomerAMGGMRES", [] { return boomerAMG("GMRES"); }},
+        SolverCase{"BoomerAMGalone", [] { return boomerAMG("none"); }}),
     [](const ::testing::TestParamInfo<SolverCase>& info) { return info.param.name; });
+
+// The correction sweeps solve the same matrix again with a new right-hand side and keep the
+// AMG hierarchy: the solution is as accurate, and a multigrid-preconditioned solve of the
+// 2D Laplacian needs few iterations (at most 12 here, against about 60 for Jacobi-BiCGSTAB).
+TEST(LinearSolverBoomerAMG, keptHierarchySolvesANewRightHandSide)
+{
+    const int n = 30;
+    const SparseMatrix A = laplacian(n);
+    const auto solver = boomerAMG("BiCGSTAB");
+    for (const scalar shift : {0.0, 1.0, 2.0})
+    {
+        const Eigen::VectorXd exact =
+            knownSolution(A.rows()) + Eigen::VectorXd::Constant(A.rows(), shift);
+        const Eigen::VectorXd b = A * exact;
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+        const auto result = solver->solve(A, b, x, true);
+        expectSolution(*solver, A, b, x, exact, laplacianCondition(n), result);
+        EXPECT_LE(result.iterations, 12);
+        solver->keepPreconditioner();
+    }
+}
 
 TEST(LinearSolverSOR, stopsAtFirstSweepWithMaxChangeBelowTolerance)
 {
