@@ -1,6 +1,7 @@
-// Dictionary: look-ups with typed conversion and file:line error messages, override and merge
-// of entries, the unused-keyword report, the writer (set/toString) and formatScalar. Parsing is
-// in DictionaryParser.cpp, tokenizing in Tokenizer.cpp.
+// Dictionary: look-ups (by keyword and by dotted path) with typed conversion and file:line error
+// messages, override and merge of entries, the unused-keyword report, the writer
+// (set/toString/entryText/valueText) and formatScalar. Parsing is in DictionaryParser.cpp,
+// tokenizing in Tokenizer.cpp, edits of a file's text in DictionaryFile.cpp.
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -15,7 +16,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <sstream>
 
 namespace ISPH
@@ -528,6 +528,18 @@ void Dictionary::setUsed(bool used) const
     }
 }
 
+void Dictionary::forgetSpans()
+{
+    for (Entry& entry : entries_)
+    {
+        entry.span = Entry::Span();
+        if (entry.isDictionary())
+        {
+            entry.dictionary->forgetSpans();
+        }
+    }
+}
+
 Entry* Dictionary::findLocal(const std::string& keyword)
 {
     const auto found = index_.find(keyword);
@@ -684,6 +696,27 @@ const Entry* Dictionary::findEntry(const std::string& keyword) const
     return lookUp(keyword);
 }
 
+const Entry& Dictionary::lookupEntry(const std::string& dottedPath) const
+{
+    const std::vector<std::string> keywords = splitDottedPath(dottedPath);
+    if (keywords.empty())
+    {
+        throw FatalError(Tokenizer::location(file_, line_) + "bad entry path '" + dottedPath +
+                         "': it has an empty keyword");
+    }
+    const Dictionary* dictionary = this;
+    for (std::size_t i = 0; i + 1 < keywords.size(); ++i)
+    {
+        dictionary = &dictionary->subDict(keywords[i]);
+    }
+    const Entry* entry = dictionary->lookUp(keywords.back());
+    if (!entry)
+    {
+        dictionary->notFound(keywords.back());
+    }
+    return *entry;
+}
+
 void Dictionary::error(const std::string& keyword, const std::string& message) const
 {
     const Entry* entry = findLocal(keyword);
@@ -739,36 +772,58 @@ std::string Dictionary::toString(const std::string& className) const
         }
         out << "}\n\n";
     }
-    std::function<void(const Dictionary&, const std::string&)> write =
-        [&](const Dictionary& dictionary, const std::string& indent)
-    {
-        for (const Entry& entry : dictionary.entries_)
-        {
-            if (entry.keyword == headerKeyword)
-            {
-                continue;
-            }
-            const std::string keyword = keywordText(entry.keyword);
-            if (entry.isDictionary())
-            {
-                out << indent << keyword << "\n" << indent << "{\n";
-                write(*entry.dictionary, indent + "    ");
-                out << indent << "}\n";
-            }
-            else if (entry.tokens.empty())
-            {
-                out << indent << keyword << ";\n";
-            }
-            else
-            {
-                const std::size_t pad = keyword.size() < 16 ? 16 - keyword.size() : 1;
-                out << indent << keyword << std::string(pad, ' ') << Tokenizer::render(entry.tokens)
-                    << ";\n";
-            }
-        }
-    };
-    write(*this, "");
+    writeEntries(out, "");
     return out.str();
+}
+
+std::string Dictionary::entryText(const Entry& entry)
+{
+    std::ostringstream out;
+    writeEntry(out, entry, "");
+    return out.str();
+}
+
+std::string Dictionary::valueText(const Entry& entry)
+{
+    if (!entry.isDictionary())
+    {
+        return Tokenizer::render(entry.tokens);
+    }
+    std::ostringstream out;
+    entry.dictionary->writeEntries(out, "");
+    return out.str();
+}
+
+void Dictionary::writeEntries(std::ostream& out, const std::string& indent) const
+{
+    for (const Entry& entry : entries_)
+    {
+        if (entry.keyword != headerKeyword)
+        {
+            writeEntry(out, entry, indent);
+        }
+    }
+}
+
+void Dictionary::writeEntry(std::ostream& out, const Entry& entry, const std::string& indent)
+{
+    const std::string keyword = keywordText(entry.keyword);
+    if (entry.isDictionary())
+    {
+        out << indent << keyword << "\n" << indent << "{\n";
+        entry.dictionary->writeEntries(out, indent + "    ");
+        out << indent << "}\n";
+    }
+    else if (entry.tokens.empty())
+    {
+        out << indent << keyword << ";\n";
+    }
+    else
+    {
+        const std::size_t pad = keyword.size() < 16 ? 16 - keyword.size() : 1;
+        out << indent << keyword << std::string(pad, ' ') << Tokenizer::render(entry.tokens)
+            << ";\n";
+    }
 }
 
 // ---- free functions ----------------------------------------------------------------------------
@@ -792,6 +847,26 @@ std::size_t editDistance(const std::string& a, const std::string& b)
         std::swap(previous, row);
     }
     return previous[b.size()];
+}
+
+std::vector<std::string> splitDottedPath(const std::string& path)
+{
+    std::vector<std::string> keywords;
+    std::size_t begin = 0;
+    while (true)
+    {
+        const std::size_t dot = path.find('.', begin);
+        keywords.push_back(path.substr(begin, dot == std::string::npos ? dot : dot - begin));
+        if (keywords.back().empty())
+        {
+            return {};
+        }
+        if (dot == std::string::npos)
+        {
+            return keywords;
+        }
+        begin = dot + 1;
+    }
 }
 
 std::string formatScalar(scalar value)

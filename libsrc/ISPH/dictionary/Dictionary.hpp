@@ -38,8 +38,10 @@ struct Token
     std::string text;  // the token as written (without quotes for strings)
     scalar number = 0; // value, for Number
     bool isInteger = false;
-    int line = 0;     // 1-based line in `file`
-    std::string file; // the file the token came from (after #include, the included file)
+    int line = 0;          // 1-based line in `file`
+    std::string file;      // the file the token came from (after #include, the included file)
+    std::size_t begin = 0; // byte offsets of the token in the text of `file`: [begin, end)
+    std::size_t end = 0;
 
     bool isPunctuation(char c) const
     {
@@ -59,7 +61,20 @@ struct Entry
     int line = 0;
     mutable bool used = false;
 
+    /// Where the entry is written, as byte offsets into the text of `file`, so that an edit
+    /// can replace it and leave the rest of the file as written (DictionaryFile). All 0 for an
+    /// entry that is not written where it appears: a copy made by a $macro, or made by set().
+    struct Span
+    {
+        std::size_t keyword = 0;    // first byte of the keyword
+        std::size_t keywordEnd = 0; // one past the keyword
+        std::size_t value = 0;      // first byte of the value: its first token, '{' or ';'
+        std::size_t end = 0;        // one past the entry's ';' or '}'
+    };
+    Span span;
+
     bool isDictionary() const { return static_cast<bool>(dictionary); }
+    bool isWritten() const { return span.end > 0; }
 };
 
 class Dictionary
@@ -120,6 +135,15 @@ public:
     /// The raw entry (marks it used); nullptr if absent.
     const Entry* findEntry(const std::string& keyword) const;
 
+    /// The entry named by a dotted path: "corrections.shifting.coefficient" is the keyword
+    /// coefficient of sub-dictionary shifting of sub-dictionary corrections; a path without a
+    /// dot is a keyword of this dictionary (so keywords with a dot cannot be named). Marks the
+    /// entries on the path used. Errors name file and line: the first keyword that is absent
+    /// ("keyword 'k' not found in dictionary 'name'", with a suggestion), a keyword on the way
+    /// that is not a sub-dictionary ("keyword 'k': expected a dictionary, found '1'"), or an
+    /// empty keyword ("bad entry path 'a..b'").
+    const Entry& lookupEntry(const std::string& dottedPath) const;
+
     /// Throws FatalError "file:line: keyword 'k': <message>" pointing at the entry (or at
     /// the dictionary when the keyword is absent). For checks done by readers, e.g. ranges.
     [[noreturn]] void error(const std::string& keyword, const std::string& message) const;
@@ -135,7 +159,15 @@ public:
     void set(const std::string& keyword, const std::string& valueText);
 
     /// Serialises in OpenFOAM format (with a FoamFile header when `className` is given).
+    /// Comments are not kept, and $macros and #include are written expanded.
     std::string toString(const std::string& className = "") const;
+
+    /// One entry as toString() writes it: "keyword<spaces>value;" with the value from column
+    /// 17, or a sub-dictionary "keyword\n{\n    ...\n}\n".
+    static std::string entryText(const Entry& entry);
+    /// The value of an entry as toString() writes it: "(0 -9.81)", or the lines of a
+    /// sub-dictionary's entries.
+    static std::string valueText(const Entry& entry);
 
 private:
     friend class DictionaryParser;
@@ -161,8 +193,17 @@ private:
     std::string childName(const std::string& keyword) const;
     /// Marks every entry (recursively) used / unused.
     void setUsed(bool used) const;
+    /// Marks every entry (recursively) as not written where it appears (Entry::span).
+    void forgetSpans();
     [[noreturn]] void notFound(const std::string& keyword) const;
+    /// The writer of toString() and entryText(), each line starting with `indent`.
+    void writeEntries(std::ostream& out, const std::string& indent) const;
+    static void writeEntry(std::ostream& out, const Entry& entry, const std::string& indent);
 };
+
+/// The keywords of a dotted entry path: "corrections.shifting.coefficient" gives corrections,
+/// shifting, coefficient. Empty when the path or one of its keywords is empty ("a..b").
+std::vector<std::string> splitDottedPath(const std::string& path);
 
 /// Edit (Levenshtein) distance; used for "did you mean" suggestions.
 std::size_t editDistance(const std::string& a, const std::string& b);

@@ -191,6 +191,7 @@ void DictionaryParser::parseSetValue(Dictionary& dictionary, const std::string& 
         failKeyword(keywordToken,
                     "set: unexpected '" + Tokenizer::render(source.peek()) + "' after the value");
     }
+    scratch.forgetSpans(); // written in valueText, not in the dictionary's file
     dictionary.addEntry(std::move(scratch.entries_.front()), false);
 }
 
@@ -250,6 +251,9 @@ void DictionaryParser::parseEntry(Dictionary& dictionary, Source& source, const 
     entry.keyword = keyword.text;
     entry.file = keyword.file;
     entry.line = keyword.line;
+    entry.span.keyword = keyword.begin;
+    entry.span.keywordEnd = keyword.end;
+    entry.span.value = source.peek().begin;
 
     if (source.peek().isPunctuation('{'))
     {
@@ -264,12 +268,14 @@ void DictionaryParser::parseEntry(Dictionary& dictionary, Source& source, const 
         sub->file_ = keyword.file;
         sub->line_ = keyword.line;
         parseBody(*sub, source, &brace);
+        entry.span.end = source.tokens[source.position - 1].end; // after the closing '}'
         entry.dictionary = std::move(sub);
         dictionary.addEntry(std::move(entry), mergeDictionaries);
         return;
     }
 
     std::vector<Token> raw = collectValue(source, keyword);
+    entry.span.end = source.tokens[source.position - 1].end; // after the ';'
     if (raw.size() == 1 && isMacro(raw[0]))
     {
         const Entry& target = resolveMacro(dictionary, raw[0]);
@@ -382,6 +388,8 @@ std::vector<Token> DictionaryParser::expandMacros(const Dictionary& dictionary,
             // Substituted tokens are reported where the macro was written.
             copy.file = token.file;
             copy.line = token.line;
+            copy.begin = token.begin;
+            copy.end = token.end;
             value.push_back(std::move(copy));
         }
     }
@@ -532,6 +540,7 @@ std::shared_ptr<Dictionary> DictionaryParser::copyForMacro(const Dictionary& sou
     }
     auto copy = std::make_shared<Dictionary>(source);
     copy->setUsed(false);
+    copy->forgetSpans(); // the copy is not written where it appears
     return copy;
 }
 

@@ -178,6 +178,7 @@ std::vector<Token> Tokenizer::tokenize(const std::string& text, const std::strin
         Token token;
         token.file = file;
         token.line = line;
+        token.begin = i;
         if (isPunctuationChar(c))
         {
             token.type = Token::Type::Punctuation;
@@ -263,6 +264,7 @@ std::vector<Token> Tokenizer::tokenize(const std::string& text, const std::strin
                 token.type = Token::Type::Word;
             }
         }
+        token.end = i;
         tokens.push_back(std::move(token));
     }
     return tokens;
