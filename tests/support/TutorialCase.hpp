@@ -4,10 +4,10 @@
 // ispHMudFoam).
 
 #include "ISPH/case/TimeFolders.hpp"
+#include "ISPH/dictionary/DictionaryFile.hpp"
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -43,12 +43,15 @@ public:
     std::string path() const { return dir_.string(); }
     std::string path(const std::string& relative) const { return (dir_ / relative).string(); }
 
-    /// Replaces the value of every `keyword value;` entry of the file (first match per line).
-    void set(const std::string& file, const std::string& keyword, const std::string& value)
+    /// Sets the value of the entry of `file` named by a dotted path: a top-level keyword, or
+    /// "corrections.shifting.coefficient" in sub-dictionaries. The rest of the file stays as
+    /// written, so entries that name the keyword as a $macro follow it. Throws FatalError when
+    /// the entry is absent.
+    void set(const std::string& file, const std::string& entry, const std::string& value)
     {
-        const std::regex entry("(^|\\n)(\\s*" + keyword + "\\s+)[^;\\n]*;");
-        const std::string replaced = std::regex_replace(text(file), entry, "$01$02" + value + ";");
-        std::ofstream(dir_ / file) << replaced;
+        DictionaryFile dictionary(path(file));
+        dictionary.set(entry, value);
+        dictionary.write();
     }
 
     /// Runs an application of the suite, with `arguments` (default: -case <this case>), its
