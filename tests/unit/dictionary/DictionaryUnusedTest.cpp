@@ -75,3 +75,32 @@ TEST(DictionaryUnused, SuggestionDistanceLimit)
                          "'verylongkeywordnamexx'?)\n"
                          "Warning: d:3: unused keyword 'xyz'\n");
 }
+
+// The layout of waveOverMud's blockParticlesDict: top-level lengths that only $macros in the
+// regions name (in every macro form) count as used. An entry that neither a macro nor a reader
+// names is reported, as blockParticles reports that tutorial's depthWater: its water box is
+// written `max ($length 0.3)`, the sum depthMud + depthWater, which no macro can express.
+TEST(DictionaryUnused, EntriesReadOnlyAsMacroSourcesAreNotReported)
+{
+    const Dictionary d =
+        Dictionary::readString("dp          0.01;\n"
+                               "depthWater  0.2;\n"
+                               "depthMud    0.1;\n"
+                               "length      10;\n"
+                               "fluid\n"
+                               "{\n"
+                               "    mud   { max ($length $depthMud); }\n"
+                               "    water { min (0 ${depthMud}); max ($:length 0.3); }\n"
+                               "}\n"
+                               "walls { top 0.5; flume { max ($length $..top); } }\n",
+                               "system/blockParticlesDict");
+    d.get<scalar>("dp");
+    const Dictionary& fluid = d.subDict("fluid");
+    fluid.subDict("mud").get<vector>("max");
+    fluid.subDict("water").get<vector>("min");
+    fluid.subDict("water").get<vector>("max");
+    d.subDict("walls").subDict("flume").get<vector>("max");
+    std::ostringstream out;
+    EXPECT_EQ(d.reportUnused(out), 1);
+    EXPECT_EQ(out.str(), "Warning: system/blockParticlesDict:2: unused keyword 'depthWater'\n");
+}
