@@ -1,5 +1,7 @@
 // Benchmark: the dam-break tutorial at about 20 000 and 80 000 particles, a fixed number of
-// steps each; prints particle-steps per second, the stage table and the threads used.
+// steps each, with two pressure solvers in the same run (BiCGSTAB + Jacobi, and hypre's
+// BoomerAMG + BiCGSTAB); prints particle-steps per second, the PPE solve time per step, the
+// mean iterations, the stage table and the threads used. It measures, it asserts nothing.
 //   damBreakBench [steps]      (default 100 steps; run from anywhere)
 
 #include "ISPH/case/Case.hpp"
@@ -12,7 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 using namespace ISPH;
@@ -20,29 +24,47 @@ using namespace ISPH;
 namespace
 {
 
-void runAt(scalar dp, int steps)
+struct Result
+{
+    std::size_t particles;
+    double msPerStep, solveMsPerStep, iterations, particleSteps;
+};
+
+Result runAt(scalar dp, int steps, const std::string& solver)
 {
     ISPH::testing::TutorialCase tutorial("verification/damBreak");
     tutorial.set("system/blockParticlesDict", "dp", formatScalar(dp));
     tutorial.set("system/controlDict", "progressInterval", "1e9");
+    if (solver != "BiCGSTAB")
+    {
+        // AMG needs no preconditioner entry (pCorr copies p with $p).
+        const std::string text = std::regex_replace(tutorial.text("system/isphSolution"),
+                                                    std::regex("preconditioner\\s+Jacobi;"), "");
+        std::ofstream(tutorial.path("system/isphSolution")) << text;
+        tutorial.set("system/isphSolution", "solvers.p.solver", solver);
+    }
     if (tutorial.run("blockParticles") != 0)
     {
         throw FatalError(tutorial.log("blockParticles"));
     }
     const Case runCase(tutorial.path());
     std::ostringstream log;
-    IsphSolver solver(runCase, log);
+    IsphSolver isph(runCase, log);
     const scalar dt = 0.1 * dp / std::sqrt(2 * 9.81 * 0.292); // maxCo 0.1 at the impact speed
     for (int s = 0; s < steps; ++s)
     {
-        solver.step(dt);
+        isph.step(dt);
     }
-    std::printf("\n== dam break, dp = %g m: %zu particles, %d steps of %.2e s, %d threads\n", dp,
-                solver.particles().size(), steps, dt, omp_get_max_threads());
-    solver.report().summary(solver.particles().size());
+    const RunReport& report = isph.report();
+    std::printf("\n== dam break, dp = %g m: %zu particles, %d steps of %.2e s, %d threads, %s\n",
+                dp, isph.particles().size(), steps, dt, omp_get_max_threads(), solver.c_str());
+    report.summary(isph.particles().size());
     std::cout << log.str().substr(log.str().find("Run summary"));
-    std::printf("    PPE solve share: %.1f%%\n",
-                100 * solver.report().stageSeconds("PPE solve") / solver.report().wallSeconds());
+    const double wall = report.wallSeconds();
+    std::printf("    PPE solve share: %.1f%%\n", 100 * report.stageSeconds("PPE solve") / wall);
+    return {isph.particles().size(), 1e3 * wall / steps,
+            1e3 * report.stageSeconds("PPE solve") / steps, report.meanPpeIterations(),
+            isph.particles().size() * double(steps) / wall};
 }
 
 } // namespace
@@ -53,11 +75,24 @@ int main(int argc, char** argv)
     try
     {
         std::cout.setf(std::ios::unitbuf);
+        std::ostringstream table;
+        table << "\nparticles  solver     ms/step  PPE solve ms/step  PPE it/step  "
+                 "particle-steps/s  solve speed-up\n";
         // Column a = 0.146 m wide, 2a high: a/100 gives 20 000 fluid particles, a/200 80 000.
         for (scalar dp : {0.146 / 100, 0.146 / 200})
         {
-            runAt(dp, steps);
+            const Result jacobi = runAt(dp, steps, "BiCGSTAB");
+            const Result amg = runAt(dp, steps, "BoomerAMG");
+            char line[256];
+            for (const auto& [name, r] : {std::pair{"BiCGSTAB", jacobi}, {"BoomerAMG", amg}})
+            {
+                std::snprintf(line, sizeof line, "%9zu  %-9s %8.1f %18.1f %12.1f %17.3e %15.2f\n",
+                              r.particles, name, r.msPerStep, r.solveMsPerStep, r.iterations,
+                              r.particleSteps, jacobi.solveMsPerStep / r.solveMsPerStep);
+                table << line;
+            }
         }
+        std::cout << table.str();
     }
     catch (const std::exception& error)
     {
