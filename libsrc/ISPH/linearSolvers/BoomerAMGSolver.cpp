@@ -26,8 +26,8 @@ const bool registered = LinearSolverRegistry::add(
 
 const std::map<word, int> coarsenings{{"Falgout", 6}, {"PMIS", 8}, {"HMIS", 10}};
 const std::map<word, int> interpolations{{"classical", 0}, {"extendedI", 6}};
-const std::map<word, int> smoothers{{"Jacobi", 0}, {"hybridGaussSeidel", 3},
-                                    {"symmetricGaussSeidel", 6}};
+const std::map<word, int> smoothers{
+    {"Jacobi", 0}, {"hybridGaussSeidel", 3}, {"symmetricGaussSeidel", 6}};
 
 std::vector<word> namesOf(const std::map<word, int>& table)
 {
@@ -80,8 +80,7 @@ HYPRE_IJVector newVector(int rows, const std::vector<int>& index, const scalar* 
     return vector;
 }
 
-void setVector(HYPRE_IJVector vector, int rows, const std::vector<int>& index,
-               const scalar* values)
+void setVector(HYPRE_IJVector vector, int rows, const std::vector<int>& index, const scalar* values)
 {
     HYPRE_IJVectorInitialize(vector);
     HYPRE_IJVectorSetValues(vector, rows, index.data(), values);
@@ -139,11 +138,14 @@ BoomerAMGSolver::~BoomerAMGSolver()
 
 word BoomerAMGSolver::method() const
 {
-    return type() + " " + settings_.krylov + " " + settings_.coarsening + " " +
-           settings_.interpolation + " " + settings_.smoother + " " +
-           formatScalar(settings_.strongThreshold) + " " +
-           std::to_string(settings_.maxInterpElements) + " " +
-           std::to_string(settings_.aggressiveLevels) + " " + std::to_string(settings_.restart);
+    return type() + " (krylov " + settings_.krylov + ", coarsening " + settings_.coarsening +
+           ", interpolation " + settings_.interpolation + ", smoother " + settings_.smoother +
+           ", strongThreshold " + formatScalar(settings_.strongThreshold) + ", maxInterpElements " +
+           std::to_string(settings_.maxInterpElements) + ", aggressiveLevels " +
+           std::to_string(settings_.aggressiveLevels) +
+           (settings_.krylov == "GMRES" ? ", GMRESRestart " + std::to_string(settings_.restart)
+                                        : "") +
+           ")";
 }
 
 void BoomerAMGSolver::destroy()
