@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -151,4 +150,16 @@ TEST(TutorialSmoke, CommandLine)
     EXPECT_NE(tutorial.run("blockParticles", "-noSuchOption"), 0);
     const std::string unknown = tutorial.log("blockParticles");
     EXPECT_NE(unknown.find("noSuchOption"), std::string::npos) << unknown;
+
+    // A stray word and an empty -case are errors (exit 1), not ignored or a filesystem error.
+    EXPECT_EQ(tutorial.run("ispHMudFoam", "-case '" + tutorial.path() + "' foo"), 1);
+    EXPECT_NE(tutorial.log("ispHMudFoam").find("unexpected argument"), std::string::npos)
+        << tutorial.log("ispHMudFoam");
+    EXPECT_EQ(tutorial.run("ispHMudFoam", "-case ''"), 1);
+    EXPECT_NE(tutorial.log("ispHMudFoam").find("-case: the case directory must not be empty"),
+              std::string::npos)
+        << tutorial.log("ispHMudFoam");
+    EXPECT_EQ(tutorial.run("ispHMudFoam", "-case '" + tutorial.path() + "' -steps -3"), 1);
+    EXPECT_NE(tutorial.log("ispHMudFoam").find("option -steps"), std::string::npos)
+        << tutorial.log("ispHMudFoam");
 }

@@ -41,6 +41,36 @@ TimeControl TimeControl::read(const Dictionary& dict)
     {
         dict.error("timePrecision", "must be between 1 and 17");
     }
+    // Two write times must not share a folder name (one would overwrite the other): raise
+    // the precision as OpenFOAM does, and say so.
+    if (t.writeControl != "timeStep")
+    {
+        const auto distinct = [&](int precision)
+        {
+            for (const scalar time : {t.startTime, t.endTime - t.writeInterval})
+            {
+                if (timeName(time, precision) == timeName(time + t.writeInterval, precision))
+                {
+                    return false;
+                }
+            }
+            return true;
+        };
+        const int given = t.timePrecision;
+        while (!distinct(t.timePrecision) && t.timePrecision < 17)
+        {
+            ++t.timePrecision;
+        }
+        if (t.timePrecision != given)
+        {
+            const Entry* entry = dict.findEntry("timePrecision");
+            std::cerr << "Warning: " << (entry ? entry->file : dict.name()) << ":"
+                      << (entry ? entry->line : dict.line()) << ": timePrecision " << given
+                      << " gives two write times the same folder name (writeInterval "
+                      << formatScalar(t.writeInterval) << "); raised to " << t.timePrecision
+                      << "\n";
+        }
+    }
     return t;
 }
 

@@ -70,6 +70,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     }
     reorderInterval_ = solution_.getOrDefault<int>("reorderInterval", 20);
     maxFailedSolves_ = solution_.getOrDefault<int>("maxFailedSolves", 5);
+    if (maxFailedSolves_ < 1)
+    {
+        solution_.error("maxFailedSolves", "must be at least 1 (non-converged solves in a row "
+                                           "that stop the run)");
+    }
 
     for (std::size_t p = 0; p < phases_.size(); ++p)
     {

@@ -416,3 +416,23 @@ TEST(Domain, ContainsIncludesTheEdges)
     EXPECT_FALSE(d.contains(1, 3.000001));
     EXPECT_EQ(d.size(), (vector{3, 3}));
 }
+
+// timePrecision 3 cannot tell 9.999 from 10 (writeInterval 1e-3 up to endTime 10): it is raised
+// to 4, the smallest that names every write time apart, with a warning naming the entry; a
+// sufficient precision is left alone.
+TEST(CaseTimeControl, TimePrecisionTooSmallForTheWriteIntervalIsRaised)
+{
+    const std::string text = "endTime 10; deltaT 1e-4; writeInterval 1e-3; timePrecision 3;";
+    ::testing::internal::CaptureStderr();
+    const TimeControl raised =
+        TimeControl::read(Dictionary::readString(text, "system/controlDict"));
+    const std::string warning = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(raised.timePrecision, 4);
+    EXPECT_NE(timeName(9.999, raised.timePrecision), timeName(10, raised.timePrecision));
+    EXPECT_NE(warning.find("system/controlDict:1: timePrecision 3"), std::string::npos) << warning;
+    EXPECT_NE(warning.find("raised to 4"), std::string::npos) << warning;
+
+    const TimeControl kept = TimeControl::read(Dictionary::readString(
+        "endTime 10; deltaT 1e-4; writeInterval 0.5; timePrecision 3;", "system/controlDict"));
+    EXPECT_EQ(kept.timePrecision, 3);
+}

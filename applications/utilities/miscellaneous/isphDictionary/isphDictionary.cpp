@@ -15,35 +15,10 @@ namespace
 namespace po = boost::program_options;
 
 const char* const purpose =
-    "isphDictionary <file> [OPTIONS]: prints or edits the dictionary <file> (relative to -case).\n"
+    "Prints or edits the dictionary <file> (relative to -case).\n"
     "-entry names an entry by a dotted path: a.b.c is keyword c of sub-dictionary b of\n"
     "sub-dictionary a. Printed values have $macros expanded. -set, -add and -remove rewrite only\n"
     "that entry: the rest of the file, comments, $macros and #include lines stay as written.";
-
-// Arguments leaves the words that are neither options nor option values to the application:
-// the file, which must come first, and nothing else.
-std::string fileArgument(int argc, char** argv, const po::options_description& options)
-{
-    if (argc < 2 || argv[1][0] == '-')
-    {
-        throw ISPH::FatalError("expected the dictionary file as the first argument; see "
-                               "'isphDictionary -help'");
-    }
-    for (int i = 2; i < argc; ++i)
-    {
-        const std::string previous = argv[i - 1];
-        const std::string name = previous.substr(previous.find_first_not_of('-'));
-        const po::option_description* option = options.find_nothrow(name, true);
-        const bool isOptionValue = previous[0] == '-' && previous.find('=') == std::string::npos &&
-                                   (name == "case" || (option && option->semantic()->max_tokens()));
-        if (argv[i][0] != '-' && !isOptionValue)
-        {
-            throw ISPH::FatalError("unexpected argument '" + std::string(argv[i]) +
-                                   "' (quote a value that holds spaces: -set '(0 -9.81)')");
-        }
-    }
-    return argv[1];
-}
 
 // What the command line asks for: "entry" (print it), or the one option of -value, -keywords,
 // -set, -add, -remove and -expand that is given. All but -keywords and -expand need -entry.
@@ -89,17 +64,16 @@ int main(int argc, char** argv)
               "set -entry, creating it and its sub-dictionaries when absent");
     addOption("remove", "remove -entry");
     addOption("expand", "print the file with $macros and #include expanded (comments dropped)");
-    const Arguments args(argc, argv, "isphDictionary", purpose, options);
+    const Arguments args(argc, argv, "isphDictionary", purpose, options, {"file"});
     try
     {
         const std::string action = chosenAction(args);
         const auto option = [&](const char* name)
         { return args.has(name) ? args.options()[name].as<std::string>() : std::string(); };
         const std::string entry = option("entry");
-        DictionaryFile dictionary(
-            (std::filesystem::path(args.caseDir()) / fileArgument(argc, argv, options))
-                .lexically_normal()
-                .string());
+        DictionaryFile dictionary((std::filesystem::path(args.caseDir()) / args.positional("file"))
+                                      .lexically_normal()
+                                      .string());
         const Dictionary& top = dictionary.dictionary();
         if (action == "expand")
         {
