@@ -266,8 +266,7 @@ TEST(SolverVerification, DamBreakStableThroughImpact)
 
 // The surge front x/a against Martin & Moyce (1952) within 10% for 0.832 <= T <= 2.5.
 // DISABLED: the computed front runs ahead of the measurements by more than 10% for
-// 1.04 <= T <= 1.28 (at most 11.1% at T = 1.16 with BoomerAMG, 11.0% with BiCGSTAB + Jacobi;
-// 7.8-9.7% elsewhere); see the README.
+// 1.04 <= T <= 1.28 (at most 11.0% at T = 1.16; 7-9.5% elsewhere); see the README.
 TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
 {
     TutorialCase tutorial("verification/damBreak");
