@@ -35,11 +35,62 @@ void IsphSolver::requestStop()
     stopRequested = true;
 }
 
+namespace
+{
+/// A dictionary that blockParticles writes: its absence means the set-up has not run.
+Dictionary readWrittenBySetUp(const Case& runCase, const std::string& relative)
+{
+    if (!runCase.exists(relative))
+    {
+        throw FatalError("cannot find " + runCase.path(relative) +
+                         ": run blockParticles first (it writes constant/domain and the "
+                         "start time folder)");
+    }
+    return runCase.readDict(relative);
+}
+
+/// The start state must be finite and inside the domain: name the file, the array and the
+/// particle rather than let the first step report a blow-up.
+void checkStartState(const ParticleSet& particles, const Domain& domain, const Phases& phases,
+                     const std::string& file)
+{
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const std::string particle = file + ": particle " + std::to_string(particles.id[i]);
+        if (particles.phase[i] >= phases.size())
+        {
+            throw FatalError(particle + " has phase " + std::to_string(particles.phase[i]) +
+                             " but transportProperties lists " + std::to_string(phases.size()) +
+                             " phases");
+        }
+        const std::pair<const char*, scalar> values[] = {{"Points (x)", particles.x[i]},
+                                                         {"Points (z)", particles.z[i]},
+                                                         {"U (x)", particles.u[i]},
+                                                         {"U (z)", particles.w[i]},
+                                                         {"p", particles.p[i]}};
+        for (const auto& [array, value] : values)
+        {
+            if (!std::isfinite(value))
+            {
+                throw FatalError(particle + ": array " + array + " is not a finite number (" +
+                                 formatScalar(value) + ")");
+            }
+        }
+        if (!domain.contains(particles.x[i], particles.z[i]))
+        {
+            throw FatalError(particle + " at (" + formatScalar(particles.x[i]) + " " +
+                             formatScalar(particles.z[i]) +
+                             ") lies outside the domain of constant/domain");
+        }
+    }
+}
+} // namespace
+
 IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     : case_(runCase), log_(log), schemes_(runCase.readDict("system/isphSchemes")),
       solution_(runCase.readDict("system/isphSolution")),
       phases_(runCase.readDict("constant/transportProperties")), g_(runCase.readGravity()),
-      domain_(Domain::read(runCase.readDict("constant/domain"))),
+      domain_(Domain::read(readWrittenBySetUp(runCase, "constant/domain"))),
       discretisation_(schemes_.subDict("kernel"), domain_.dp),
       timeStep_(runCase.controlDict(), runCase.time().deltaT),
       report_(log, runCase.time().startTime, runCase.time().endTime,
@@ -88,17 +139,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     // The step count continues with the restart: what happens every N steps (reordering,
     // function objects) happens at the same steps as in an uninterrupted run.
     particles_ = readParticles(runCase.path(start.name + "/particles.vtp"), &time_, &stepIndex_);
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        if (particles_.phase[i] >= phases_.size())
-        {
-            throw FatalError(runCase.path(start.name + "/particles.vtp") + ": particle " +
-                             std::to_string(particles_.id[i]) + " has phase " +
-                             std::to_string(particles_.phase[i]) +
-                             " but transportProperties lists " + std::to_string(phases_.size()) +
-                             " phases");
-        }
-    }
+    checkStartState(particles_, domain_, phases_, runCase.path(start.name + "/particles.vtp"));
     fields_.resize(particles_.size());
     scratch_.resize(particles_.size());
     setViscosity();
