@@ -1,0 +1,104 @@
+// Time to solution, the figure users feel: the dam-break tutorial (a = 0.146 m) at dp = a/N
+// run to T = t sqrt(2 g / a) = 8.86 (t = 0.764 s) as a user runs it (blockParticles, then
+// ispHMudFoam with the threads OMP_NUM_THREADS gives), with the pressure solver named on the
+// command line; prints the wall time of ispHMudFoam and the surge-front error against
+// Martin & Moyce (1952), mean and largest over 0.83 <= T <= 2.5. It asserts nothing.
+//   damBreakTimeToSolution [N = 50] [solver = BoomerAMG | BiCGSTAB]
+
+#include "ISPH/core/Error.hpp"
+#include "ISPH/io/ParticleIO.hpp"
+#include "ISPH/theory/DamBreak.hpp"
+#include "TutorialCase.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <string>
+
+using namespace ISPH;
+
+int main(int argc, char** argv)
+{
+    const int across = argc > 1 ? std::atoi(argv[1]) : 50;
+    const std::string solver = argc > 2 ? argv[2] : "BoomerAMG";
+    try
+    {
+        if (across < 5 || (solver != "BoomerAMG" && solver != "BiCGSTAB"))
+        {
+            throw FatalError("usage: damBreakTimeToSolution [N >= 5] [BoomerAMG | BiCGSTAB]");
+        }
+        const scalar a = 0.146, g = 9.81;
+        const scalar scale = std::sqrt(2 * g / a); // T = t scale
+        ISPH::testing::TutorialCase tutorial("verification/damBreak");
+        tutorial.set("system/blockParticlesDict", "dp", formatScalar(a / across));
+        tutorial.set("system/controlDict", "endTime", formatScalar(8.86 / scale));
+        tutorial.set("system/controlDict", "writeInterval", "0.01");
+        if (solver == "BoomerAMG")
+        {
+            const std::string text = std::regex_replace(
+                tutorial.text("system/isphSolution"), std::regex("preconditioner\\s+Jacobi;"), "");
+            std::ofstream(tutorial.path("system/isphSolution")) << text;
+            tutorial.set("system/isphSolution", "solvers.p.solver", solver);
+        }
+        if (tutorial.run("blockParticles") != 0)
+        {
+            throw FatalError(tutorial.log("blockParticles"));
+        }
+        const auto start = std::chrono::steady_clock::now();
+        if (tutorial.run("ispHMudFoam") != 0)
+        {
+            throw FatalError(tutorial.log("ispHMudFoam"));
+        }
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        scalar sum = 0, largest = 0;
+        int count = 0;
+        std::size_t particles = 0;
+        for (const auto& folder : tutorial.times())
+        {
+            scalar t = 0;
+            const ParticleSet state =
+                readParticles(tutorial.path(folder.name + "/particles.vtp"), &t);
+            particles = state.size();
+            const scalar T = t * scale;
+            if (T < 0.832 || T > 2.5)
+            {
+                continue;
+            }
+            scalar front = 0;
+            for (std::size_t i = 0; i < state.size(); ++i)
+            {
+                if (state.kind[i] == ParticleKind::fluid)
+                {
+                    front = std::max(front, state.x[i]);
+                }
+            }
+            const scalar error = front / a / martinMoyceSurgeFront(T) - 1;
+            sum += std::abs(error);
+            largest = std::max(largest, std::abs(error));
+            ++count;
+        }
+        const std::string log = tutorial.log("ispHMudFoam");
+        const auto steps = log.find("steps                = ");
+        std::printf("dam break to T = 8.86, dp = a/%d (%zu particles), %s, OMP_NUM_THREADS=%s: "
+                    "%.1f s of wall time (%s steps); surge front vs Martin & Moyce over "
+                    "0.83 <= T <= 2.5: mean |error| %.1f%%, largest %.1f%% (%d times)\n",
+                    across, particles, solver.c_str(),
+                    std::getenv("OMP_NUM_THREADS") ? std::getenv("OMP_NUM_THREADS") : "unset", wall,
+                    steps == std::string::npos
+                        ? "?"
+                        : log.substr(steps + 23, log.find('\n', steps) - steps - 23).c_str(),
+                    100 * sum / std::max(count, 1), 100 * largest, count);
+    }
+    catch (const std::exception& error)
+    {
+        std::cerr << "damBreakTimeToSolution: " << error.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
