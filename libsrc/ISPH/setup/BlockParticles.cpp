@@ -361,7 +361,7 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
     const word pressure =
         ic.getWordOrDefault("pressure", {"none", "hydrostatic", "taylorGreen"}, "none");
     const word velocityField =
-        ic.getWordOrDefault("velocityField", {"uniform", "taylorGreen"}, "uniform");
+        ic.getWordOrDefault("velocityField", {"uniform", "taylorGreen", "standingWave"}, "uniform");
     const vector velocity = ic.getOrDefault<vector>("velocity", vector{});
     scalar amplitude = 1;
     scalar length = 1;
@@ -372,13 +372,38 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
         length = tg.get<scalar>("L");
     }
     const scalar k = 2 * pi / length;
+    // Standing wave: the first sloshing mode of a tank of length L and still depth h on a bed at
+    // z = 0, as it passes through the still level: eta = a sin(omega t) cos(kx), k = pi/L,
+    // omega^2 = g k tanh(kh); u = -a omega sin kx cosh kz / sinh kh, w = a omega cos kx sinh kz /
+    // sinh kh (linear theory; divergence and curl free, the surface flat, the pressure
+    // hydrostatic).
+    scalar waveSpeed = 0, waveK = 0, waveDepth = 1;
+    if (velocityField == "standingWave")
+    {
+        const Dictionary& sw = ic.subDict("standingWave");
+        const scalar a = sw.get<scalar>("amplitude");
+        const scalar L = sw.get<scalar>("length");
+        waveDepth = sw.get<scalar>("depth");
+        if (!(L > 0 && waveDepth > 0))
+        {
+            sw.error("length", "the tank length and the depth must be positive");
+        }
+        waveK = pi / L;
+        waveSpeed = a * std::sqrt(std::abs(g_.z) * waveK * std::tanh(waveK * waveDepth));
+    }
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != ParticleKind::fluid)
         {
             continue;
         }
-        if (velocityField == "taylorGreen")
+        if (velocityField == "standingWave")
+        {
+            const scalar s = waveSpeed / std::sinh(waveK * waveDepth);
+            particles.u[i] = -s * std::sin(waveK * particles.x[i]) * std::cosh(waveK * particles.z[i]);
+            particles.w[i] = s * std::cos(waveK * particles.x[i]) * std::sinh(waveK * particles.z[i]);
+        }
+        else if (velocityField == "taylorGreen")
         {
             // Taylor-Green vortex at t = 0: u = -U cos kx sin kz, w = U sin kx cos kz.
             particles.u[i] =
