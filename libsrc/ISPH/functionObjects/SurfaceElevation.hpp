@@ -6,7 +6,8 @@
 // between the two samples around it (as a resistance gauge reads the wetted height; the
 // top particle row lies dp/2 below the surface, where C is about 1/2 for a flat surface).
 // Written to postProcessing/<name>/<startTime>/surfaceElevation.dat, one column per gauge
-// (the height z of the surface, in m; NaN where the line meets no fluid):
+// (the height z of the surface, in m; NaN where the line meets no fluid). A gauge closer than
+// the support radius to a wall reads low: the wall cuts the sum.
 //   functions { gauges { type surfaceElevation; x (0.02 1.98); executeInterval 5; } }
 
 #include "ISPH/functionObjects/FunctionObject.hpp"
