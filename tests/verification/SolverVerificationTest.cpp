@@ -6,6 +6,7 @@
 #include "ISPH/theory/DamBreak.hpp"
 #include "ISPH/theory/StartupFlows.hpp"
 #include "ISPH/theory/TaylorGreen.hpp"
+#include "StandingWave.hpp"
 #include "TutorialCase.hpp"
 
 #include <gtest/gtest.h>
@@ -403,4 +404,35 @@ TEST(SolverVerification, LogShowsProgressAndRunSummary)
         EXPECT_NE(log.find(expected), std::string::npos) << "missing '" << expected << "' in\n"
                                                          << log;
     }
+}
+
+// The first sloshing mode of the standing-wave tutorial (L = 2 m, h = 0.5 m, a = 0.01 m,
+// dp = h/25, the tutorial's isphSolution) over 4 periods (8 s): the period of the mode's
+// amplitude within 2% of linear theory (T = 1.9765 s) and the amplitude kept per period >= 95%.
+// DISABLED: it fails. Measured with the tutorial's writeInterval 0.02 (mode fit over 0-8 s,
+// 1 thread, 176 s): period 1.7929 s (-9.3%), kept per period 0.87, kinetic-energy noise floor
+// 10% of its peak; over 0-4 s: -9.6%, 0.91. The surface layer goes unstable after about 4.5 s.
+// The period error is eq. 7's lattice term (an elastic stress of order P_i: -11% at h/50, -4%
+// with the cubic spline). Before the smooth wall pairs: -10.0%, 0.49, 64%. See README.md,
+// "Standing wave". This test itself (writeInterval 0.04, 152 s): -8.65%, 0.869, floor 9.0%.
+TEST(SolverVerification, DISABLED_StandingWaveKeepsPeriodAndAmplitude)
+{
+    TutorialCase tutorial("verification/standingWave");
+    tutorial.set("system/controlDict", "endTime", "8");
+    tutorial.set("system/controlDict", "writeInterval", "0.04");
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
+    ISPH::testing::StandingWaveGeometry geo; // L = 2, h = 0.5, dp = 0.02
+    const auto samples = ISPH::testing::measureStandingWaveCase(tutorial.path(), geo);
+    ASSERT_GE(samples.size(), 150u);
+    const scalar T = ISPH::testing::standingWavePeriod(geo);
+    const DampedOscillationFit fit = ISPH::testing::fitSeries(
+        samples, [](const ISPH::testing::StandingWaveSample& s) { return s.mode; }, 0, 8,
+        2 * M_PI / T);
+    const scalar floor = ISPH::testing::kineticNoiseFloor(samples, fit);
+    std::printf("standing wave: period %.4f s (theory %.4f, %+.2f%%), kept per period %.4f, "
+                "amplitude %.3e m, kinetic-energy noise floor %.1f%%\n",
+                fit.period(), T, 100 * (fit.period() / T - 1), fit.keptPerPeriod(), fit.amplitude,
+                100 * floor);
+    EXPECT_NEAR(fit.period(), T, 0.02 * T);
+    EXPECT_GE(fit.keptPerPeriod(), 0.95);
 }

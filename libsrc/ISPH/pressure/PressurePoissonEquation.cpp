@@ -286,12 +286,16 @@ LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solve
 }
 
 void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                             const ParticleFields& fields, bool mirrorParticles,
+                             const ParticleFields& fields, const PressureGradientOptions& options,
                              const std::vector<scalar>& pressure, const std::vector<scalar>& u,
                              const std::vector<scalar>& w, scalar dt, vector g,
                              std::vector<scalar>& ax, std::vector<scalar>& az)
 {
     const auto n = static_cast<long>(particles.size());
+    const bool smoothWall = options.smoothWallPairs && options.wallSpacing > 0;
+    const scalar spacing = options.wallSpacing;
+    const scalar support = list.kernel().supportRadius();
+    const scalar scale = list.gradientScale();
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
@@ -332,15 +336,38 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
                                                                             dt, wallGravity, i, k)
                                   : pressure[j];
             const scalar rhoJ = boundary ? rhoI : particles.rho[j];
-            // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16).
-            const scalar average = (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ);
+            // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16); with smooth wall
+            // pairs the P_i part of a wall pair is taken out here and added back below.
+            const bool smooth = boundary && smoothWall;
+            const scalar average =
+                (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ) - (smooth ? pressure[i] : 0.0);
             const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) *
                              average / list.r[k];
             gx += c * list.dx[k];
             gz += c * list.dz[k];
+            if (smooth)
+            {
+                // The P_i part as if i stood in line with the wall rows: i moved along the wall
+                // tangent t by its offset from the nearest wall column.
+                const scalar tx = -particles.wallNormalZ[j], tz = particles.wallNormalX[j];
+                const scalar along = list.dx[k] * tx + list.dz[k] * tz;
+                const scalar offset = along - spacing * std::round(along / spacing);
+                const scalar ex = list.dx[k] - offset * tx, ez = list.dz[k] - offset * tz;
+                const scalar d = std::sqrt(ex * ex + ez * ez);
+                if (d < support && d > 0)
+                {
+                    scalar W, dWdr;
+                    list.kernel().evaluate(d, W, dWdr);
+                    const scalar inLine = curvature *
+                                          pairCoefficient(sigmaI, fields.sigma[j], dWdr * scale) *
+                                          pressure[i] / d;
+                    gx += inLine * ex;
+                    gz += inLine * ez;
+                }
+            }
         }
         // Mirror particles beyond the free surface (eqs. 16, 18), pressure -P_j.
-        if (mirrorParticles)
+        if (options.mirrorParticles)
         {
             forEachMirror(list, particles, fields, i,
                           [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)

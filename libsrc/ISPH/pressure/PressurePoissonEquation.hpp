@@ -101,9 +101,23 @@ private:
 /// Fig. 1) and plane mirrors give the same normal gradient, (2/m_s) sum_j A_sj P_sj_bar e_sj.
 /// Boundary neighbours take the Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of the
 /// projected velocity (u, w) (see above), so the gradient sees the wall condition.
-/// `mirrorParticles`: whether the case has them on (FreeSurface::mirrorParticles).
+/// How the pressure gradient treats the surface and the walls: `mirrorParticles` whether the
+/// case has them on (FreeSurface::mirrorParticles); `smoothWallPairs` (isphSchemes
+/// `wallPressureGradient smooth`, the default) takes the P_i part of eq. 7's average for a wall
+/// pair as if i stood in line with the wall rows, spaced `wallSpacing` (dp) apart: the pair
+/// still holds i off the wall (the term depends on the distance from it) but no longer pins
+/// it to the wall particles' positions along the wall, which held the fluid next to a wall
+/// like a spring of stiffness ~ P_i and stopped the bottom row of a standing wave within
+/// 0.1 s (`lattice` keeps eq. 7 as printed). On a lattice at rest both are the same.
+struct PressureGradientOptions
+{
+    bool mirrorParticles = false;
+    bool smoothWallPairs = false;
+    scalar wallSpacing = 0;
+};
+
 void addPressureAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                             const ParticleFields& fields, bool mirrorParticles,
+                             const ParticleFields& fields, const PressureGradientOptions& options,
                              const std::vector<scalar>& pressure, const std::vector<scalar>& u,
                              const std::vector<scalar>& w, scalar dt, vector g,
                              std::vector<scalar>& ax, std::vector<scalar>& az);

@@ -113,6 +113,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     {
         freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0());
     }
+    pressureGradient_.mirrorParticles = freeSurface_ && freeSurface_->mirrorParticles();
+    pressureGradient_.smoothWallPairs =
+        schemes_.getWordOrDefault("wallPressureGradient", {"smooth", "lattice"}, "smooth") ==
+        "smooth";
+    pressureGradient_.wallSpacing = domain_.dp;
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
@@ -207,9 +212,8 @@ void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, 
         scratch_.ax[i] = 0;
         scratch_.az[i] = 0;
     }
-    addPressureAcceleration(*neighbours_, particles_, fields_,
-                            freeSurface_ && freeSurface_->mirrorParticles(), pressure, particles_.u,
-                            particles_.w, dt, g, scratch_.ax, scratch_.az);
+    addPressureAcceleration(*neighbours_, particles_, fields_, pressureGradient_, pressure,
+                            particles_.u, particles_.w, dt, g, scratch_.ax, scratch_.az);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {

@@ -85,6 +85,7 @@ private:
     std::unique_ptr<NeighbourList> neighbours_;
     std::unique_ptr<PressurePoissonEquation> ppe_;
     std::optional<FreeSurface> freeSurface_;
+    PressureGradientOptions pressureGradient_;
     TimeStepControl timeStep_;
     RunReport report_;
     Stages stages_;

@@ -182,7 +182,7 @@ WorstError pressureGradientError(Pressure p, Gradient gradient)
     const std::vector<scalar> pressure = patch.sample(p);
     const std::vector<scalar> zero(n, 0.0);
     std::vector<scalar> ax(n, 0.0), az(n, 0.0);
-    addPressureAcceleration(patch.list, patch.particles, patch.fields, false, pressure, zero, zero,
+    addPressureAcceleration(patch.list, patch.particles, patch.fields, {}, pressure, zero, zero,
                             1e-3, vector{}, ax, az);
     WorstError error;
     for (std::size_t i = 0; i < n; ++i)
