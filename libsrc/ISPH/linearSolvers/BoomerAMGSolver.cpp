@@ -87,6 +87,40 @@ void setVector(HYPRE_IJVector vector, int rows, const std::vector<int>& index, c
     HYPRE_IJVectorAssemble(vector);
 }
 
+/// hypre's ParCSR Krylov solvers share one calling sequence; these are the calls of one.
+struct KrylovCalls
+{
+    HYPRE_Int (*create)(MPI_Comm, HYPRE_Solver*);
+    HYPRE_Int (*destroy)(HYPRE_Solver);
+    HYPRE_Int (*setPreconditioner)(HYPRE_Solver, HYPRE_PtrToParSolverFcn, HYPRE_PtrToParSolverFcn,
+                                   HYPRE_Solver);
+    HYPRE_Int (*setTolerance)(HYPRE_Solver, HYPRE_Real);
+    HYPRE_Int (*setMaxIter)(HYPRE_Solver, HYPRE_Int);
+    HYPRE_Int (*setup)(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector);
+    HYPRE_Int (*solve)(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector);
+    HYPRE_Int (*iterations)(HYPRE_Solver, HYPRE_Int*);
+    HYPRE_Int (*residual)(HYPRE_Solver, HYPRE_Real*);
+};
+
+const KrylovCalls bicgstabCalls{HYPRE_ParCSRBiCGSTABCreate,
+                                HYPRE_ParCSRBiCGSTABDestroy,
+                                HYPRE_ParCSRBiCGSTABSetPrecond,
+                                HYPRE_ParCSRBiCGSTABSetTol,
+                                HYPRE_ParCSRBiCGSTABSetMaxIter,
+                                HYPRE_ParCSRBiCGSTABSetup,
+                                HYPRE_ParCSRBiCGSTABSolve,
+                                HYPRE_ParCSRBiCGSTABGetNumIterations,
+                                HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm};
+const KrylovCalls gmresCalls{HYPRE_ParCSRGMRESCreate,
+                             HYPRE_ParCSRGMRESDestroy,
+                             HYPRE_ParCSRGMRESSetPrecond,
+                             HYPRE_ParCSRGMRESSetTol,
+                             HYPRE_ParCSRGMRESSetMaxIter,
+                             HYPRE_ParCSRGMRESSetup,
+                             HYPRE_ParCSRGMRESSolve,
+                             HYPRE_ParCSRGMRESGetNumIterations,
+                             HYPRE_ParCSRGMRESGetFinalRelativeResidualNorm};
+
 } // namespace
 
 BoomerAMGSolver::Settings BoomerAMGSolver::readSettings(const Dictionary& dict)
@@ -152,14 +186,8 @@ void BoomerAMGSolver::destroy()
 {
     if (krylov_)
     {
-        if (settings_.krylov == "GMRES")
-        {
-            HYPRE_ParCSRGMRESDestroy(static_cast<HYPRE_Solver>(krylov_));
-        }
-        else
-        {
-            HYPRE_ParCSRBiCGSTABDestroy(static_cast<HYPRE_Solver>(krylov_));
-        }
+        (settings_.krylov == "GMRES" ? gmresCalls : bicgstabCalls)
+            .destroy(static_cast<HYPRE_Solver>(krylov_));
     }
     if (amg_)
     {
@@ -263,47 +291,30 @@ LinearSolver::SolveResult BoomerAMGSolver::solve(const SparseMatrix& A, const Ei
         HYPRE_BoomerAMGGetNumIterations(amg, &iterations);
         HYPRE_BoomerAMGGetFinalRelativeResidualNorm(amg, &residual);
     }
-    else if (settings_.krylov == "GMRES")
-    {
-        if (!reuse)
-        {
-            HYPRE_Solver gmres;
-            HYPRE_ParCSRGMRESCreate(MPI_COMM_WORLD, &gmres);
-            HYPRE_ParCSRGMRESSetKDim(gmres, settings_.restart);
-            HYPRE_ParCSRGMRESSetPrecond(gmres, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
-            krylov_ = gmres;
-        }
-        auto gmres = static_cast<HYPRE_Solver>(krylov_);
-        HYPRE_ParCSRGMRESSetTol(gmres, tolerance());
-        HYPRE_ParCSRGMRESSetMaxIter(gmres, maxIter());
-        if (!reuse)
-        {
-            HYPRE_ParCSRGMRESSetup(gmres, parMatrix, parRhs, parSolution);
-        }
-        HYPRE_ParCSRGMRESSolve(gmres, parMatrix, parRhs, parSolution);
-        HYPRE_ParCSRGMRESGetNumIterations(gmres, &iterations);
-        HYPRE_ParCSRGMRESGetFinalRelativeResidualNorm(gmres, &residual);
-    }
     else
     {
+        const KrylovCalls& calls = settings_.krylov == "GMRES" ? gmresCalls : bicgstabCalls;
         if (!reuse)
         {
-            HYPRE_Solver bicgstab;
-            HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &bicgstab);
-            HYPRE_ParCSRBiCGSTABSetPrecond(bicgstab, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup,
-                                           amg);
-            krylov_ = bicgstab;
+            HYPRE_Solver krylov;
+            calls.create(MPI_COMM_WORLD, &krylov);
+            if (settings_.krylov == "GMRES")
+            {
+                HYPRE_ParCSRGMRESSetKDim(krylov, settings_.restart);
+            }
+            calls.setPreconditioner(krylov, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg);
+            krylov_ = krylov;
         }
-        auto bicgstab = static_cast<HYPRE_Solver>(krylov_);
-        HYPRE_ParCSRBiCGSTABSetTol(bicgstab, tolerance());
-        HYPRE_ParCSRBiCGSTABSetMaxIter(bicgstab, maxIter());
+        auto krylov = static_cast<HYPRE_Solver>(krylov_);
+        calls.setTolerance(krylov, tolerance());
+        calls.setMaxIter(krylov, maxIter());
         if (!reuse)
         {
-            HYPRE_ParCSRBiCGSTABSetup(bicgstab, parMatrix, parRhs, parSolution);
+            calls.setup(krylov, parMatrix, parRhs, parSolution);
         }
-        HYPRE_ParCSRBiCGSTABSolve(bicgstab, parMatrix, parRhs, parSolution);
-        HYPRE_ParCSRBiCGSTABGetNumIterations(bicgstab, &iterations);
-        HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(bicgstab, &residual);
+        calls.solve(krylov, parMatrix, parRhs, parSolution);
+        calls.iterations(krylov, &iterations);
+        calls.residual(krylov, &residual);
     }
     HYPRE_ClearAllErrors(); // a solve that ran out of iterations sets hypre's error flag
     HYPRE_IJVectorGetValues(solution, rows, rowIndex_.data(), x.data());
