@@ -414,7 +414,9 @@ TEST(SolverVerification, LogShowsProgressAndRunSummary)
 // 10% of its peak; over 0-4 s: -9.6%, 0.91. The surface layer goes unstable after about 4.5 s.
 // The period error is eq. 7's lattice term (an elastic stress of order P_i: -11% at h/50, -4%
 // with the cubic spline). Before the smooth wall pairs: -10.0%, 0.49, 64%. See README.md,
-// "Standing wave". This test itself (writeInterval 0.04, 152 s): -8.65%, 0.869, floor 9.0%.
+// "Standing wave". This test itself (writeInterval 0.04, 152 s): -8.65%, 0.869, floor 9.0%;
+// on the code as merged (the smooth wall pairs as an isphSchemes choice, 199 s): -8.74%, 0.902,
+// floor 9.0%.
 TEST(SolverVerification, DISABLED_StandingWaveKeepsPeriodAndAmplitude)
 {
     TutorialCase tutorial("verification/standingWave");
