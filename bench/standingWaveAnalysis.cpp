@@ -33,7 +33,8 @@ int main(int argc, char** argv)
             {
                 throw FatalError("no time folder with particles.vtp in " + dir);
             }
-            const ParticleSet first = readParticles(dir + "/" + folders.front().name + "/particles.vtp");
+            const ParticleSet first =
+                readParticles(dir + "/" + folders.front().name + "/particles.vtp");
             geo.h = first.count(ParticleKind::fluid) * geo.dp * geo.dp / geo.L;
         }
         scalar from = 0, to = 1e30;
@@ -61,10 +62,10 @@ int main(int argc, char** argv)
         std::fclose(out);
         const scalar T = standingWavePeriod(geo);
         to = std::min(to, samples.back().t);
-        std::printf("L = %g m, h = %g m, dp = %g m (h/%.0f); theory T = %.4f s; fit over [%g, %g] s "
-                    "(%.2f periods, %zu samples)\n",
-                    geo.L, geo.h, geo.dp, geo.h / geo.dp, T, from, to, (to - from) / T,
-                    samples.size());
+        std::printf(
+            "L = %g m, h = %g m, dp = %g m (h/%.0f); theory T = %.4f s; fit over [%g, %g] s "
+            "(%.2f periods, %zu samples)\n",
+            geo.L, geo.h, geo.dp, geo.h / geo.dp, T, from, to, (to - from) / T, samples.size());
         const scalar omega = 2 * M_PI / T;
         auto report = [&](const char* name, auto get)
         {
@@ -78,8 +79,8 @@ int main(int argc, char** argv)
         report("etaRight", [](const StandingWaveSample& s) { return s.etaRight; });
         report("topLeft", [](const StandingWaveSample& s) { return s.topLeft; });
         report("mode", [](const StandingWaveSample& s) { return s.mode; });
-        const DampedOscillationFit fit =
-            fitSeries(samples, [](const StandingWaveSample& s) { return s.mode; }, from, to, omega);
+        const DampedOscillationFit fit = fitSeries(
+            samples, [](const StandingWaveSample& s) { return s.mode; }, from, to, omega);
         scalar last = 0;
         const scalar floor = kineticNoiseFloor(samples, fit, &last);
         scalar peak = 0;

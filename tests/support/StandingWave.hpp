@@ -78,7 +78,8 @@ inline StandingWaveSample measureStandingWave(const ParticleSet& particles, scal
                              : (b > 0 ? eta[static_cast<std::size_t>(b - 1)] + geo.h - 0.5 * geo.dp
                                       : geo.h - 0.5 * geo.dp);
         eta[static_cast<std::size_t>(b)] = t + 0.5 * geo.dp - geo.h;
-        s.mode += (2 / geo.L) * eta[static_cast<std::size_t>(b)] * std::cos(k * (b + 0.5) * geo.dp) * geo.dp;
+        s.mode += (2 / geo.L) * eta[static_cast<std::size_t>(b)] *
+                  std::cos(k * (b + 0.5) * geo.dp) * geo.dp;
     }
     s.etaLeft = 0.5 * (eta[0] + eta[std::min<std::size_t>(1, eta.size() - 1)]);
     s.etaRight = 0.5 * (eta.back() + eta[eta.size() >= 2 ? eta.size() - 2 : 0]);
@@ -99,10 +100,10 @@ inline StandingWaveSample measureStandingWave(const ParticleSet& particles, scal
         const scalar dw = particles.w[i] - beta * (std::cos(k * x) * std::sinh(k * z) / shk);
         const scalar e2 = du * du + dw * dw;
         s.noise += 0.5 * m * e2;
-        const int region = z > geo.h - 2 * geo.dp                    ? 0
+        const int region = z > geo.h - 2 * geo.dp                       ? 0
                            : (x < 2 * geo.dp || x > geo.L - 2 * geo.dp) ? 1
-                           : z < 2 * geo.dp                            ? 2
-                                                                       : 3;
+                           : z < 2 * geo.dp                             ? 2
+                                                                        : 3;
         sum[region] += e2;
         ++count[region];
     }
@@ -122,7 +123,8 @@ inline std::vector<StandingWaveSample> measureStandingWaveCase(const std::string
     for (const auto& folder : listTimeFolders(caseDir, "particles.vtp"))
     {
         scalar t = folder.value;
-        const ParticleSet particles = readParticles(caseDir + "/" + folder.name + "/particles.vtp", &t);
+        const ParticleSet particles =
+            readParticles(caseDir + "/" + folder.name + "/particles.vtp", &t);
         samples.push_back(measureStandingWave(particles, t, geo));
     }
     return samples;
@@ -130,8 +132,8 @@ inline std::vector<StandingWaveSample> measureStandingWaveCase(const std::string
 
 /// Fit of a damped cosine to one measured series over t in [from, to].
 template <class Get>
-DampedOscillationFit fitSeries(const std::vector<StandingWaveSample>& samples, Get get,
-                               scalar from, scalar to, scalar omegaGuess = 0)
+DampedOscillationFit fitSeries(const std::vector<StandingWaveSample>& samples, Get get, scalar from,
+                               scalar to, scalar omegaGuess = 0)
 {
     std::vector<scalar> t, y;
     for (const auto& s : samples)

@@ -108,7 +108,8 @@ DampedOscillationFit fitDampedOscillation(const std::vector<scalar>& t,
         for (int k = 0; k < 60; ++k)
         {
             const scalar c = b - ratio * (b - a), d = a + ratio * (b - a);
-            if (projectLinear(tau, y, c, 0, coefficients) < projectLinear(tau, y, d, 0, coefficients))
+            if (projectLinear(tau, y, c, 0, coefficients) <
+                projectLinear(tau, y, d, 0, coefficients))
             {
                 b = d;
             }

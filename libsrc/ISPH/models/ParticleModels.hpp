@@ -8,8 +8,8 @@
 // the dictionary.
 
 #include "ISPH/case/Domain.hpp"
-#include "ISPH/models/ParticleModel.hpp"
 #include "ISPH/case/RunReport.hpp"
+#include "ISPH/models/ParticleModel.hpp"
 
 #include <memory>
 #include <string>

@@ -400,8 +400,10 @@ void BlockParticles::setInitialConditions(ParticleSet& particles) const
         if (velocityField == "standingWave")
         {
             const scalar s = waveSpeed / std::sinh(waveK * waveDepth);
-            particles.u[i] = -s * std::sin(waveK * particles.x[i]) * std::cosh(waveK * particles.z[i]);
-            particles.w[i] = s * std::cos(waveK * particles.x[i]) * std::sinh(waveK * particles.z[i]);
+            particles.u[i] =
+                -s * std::sin(waveK * particles.x[i]) * std::cosh(waveK * particles.z[i]);
+            particles.w[i] =
+                s * std::cos(waveK * particles.x[i]) * std::sinh(waveK * particles.z[i]);
         }
         else if (velocityField == "taylorGreen")
         {
