@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 
@@ -55,4 +56,32 @@ TEST(StartState, ParticleOutsideTheDomainIsNamed)
 {
     const std::string log = runEdited([](ParticleSet& particles) { particles.x[3] = 1e3; });
     EXPECT_NE(log.find("lies outside the domain of constant/domain"), std::string::npos) << log;
+}
+
+// What a SIGKILL during a write leaves (a stale temporary of an atomic write, a time folder
+// without particles.vtp, a particles.pvd that misses the newest folder) is tidied when the
+// solver starts: the temporary removed, the folder reported and skipped, particles.pvd
+// listing every complete time folder again; the run goes on.
+TEST(StartState, InterruptedWritesAreTidied)
+{
+    namespace fs = std::filesystem;
+    TutorialCase tutorial("verification/hydrostaticTank");
+    tutorial.set("system/controlDict", "endTime", "0.02");
+    tutorial.set("system/controlDict", "writeInterval", "0.01");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    std::ofstream(tutorial.path("0/.particles.vtp.tmp4242")) << "half a file";
+    fs::create_directories(tutorial.path("0.5"));
+    std::ofstream(tutorial.path("particles.pvd")) << "<VTKFile/>";
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    const std::string log = tutorial.log("ispHMudFoam");
+    EXPECT_FALSE(fs::exists(tutorial.path("0/.particles.vtp.tmp4242")));
+    EXPECT_NE(log.find(".particles.vtp.tmp4242, left by an interrupted write"), std::string::npos)
+        << log;
+    EXPECT_NE(log.find("0.5 has no particles.vtp"), std::string::npos) << log;
+    const std::string collection = tutorial.text("particles.pvd");
+    for (const char* time : {"0/particles.vtp", "0.01/particles.vtp", "0.02/particles.vtp"})
+    {
+        EXPECT_NE(collection.find(time), std::string::npos) << time << " missing in\n"
+                                                            << collection;
+    }
 }

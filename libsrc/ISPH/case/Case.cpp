@@ -1,6 +1,7 @@
 #include "ISPH/case/Case.hpp"
 
 #include "ISPH/core/Error.hpp"
+#include "ISPH/io/ParticleIO.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -149,6 +150,40 @@ vector Case::readGravity() const
     const vector value = g.get<vector>("value");
     g.reportUnused(std::cerr);
     return value;
+}
+
+int Case::tidyInterruptedWrites(std::ostream& warnings) const
+{
+    namespace fs = std::filesystem;
+    int found = 0;
+    const auto isTemporary = [](const std::string& name)
+    { return name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos; };
+    std::vector<fs::path> directories{fs::path(root_)};
+    for (const TimeFolder& folder : listTimeFolders(root_, ""))
+    {
+        directories.push_back(fs::path(root_) / folder.name);
+        if (!fs::exists(fs::path(root_) / folder.name / "particles.vtp"))
+        {
+            warnings << "Warning: time folder " << path(folder.name)
+                     << " has no particles.vtp (a write was interrupted); it is skipped\n";
+            ++found;
+        }
+    }
+    for (const fs::path& directory : directories)
+    {
+        for (const auto& item : fs::directory_iterator(directory))
+        {
+            if (item.is_regular_file() && isTemporary(item.path().filename().string()))
+            {
+                warnings << "Warning: removed " << item.path().string()
+                         << ", left by an interrupted write\n";
+                fs::remove(item.path());
+                ++found;
+            }
+        }
+    }
+    writeCollection(root_); // a kill between a folder's rename and the .pvd's leaves it out
+    return found;
 }
 
 } // namespace ISPH

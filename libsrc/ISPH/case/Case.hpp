@@ -6,6 +6,7 @@
 #include "ISPH/dictionary/Dictionary.hpp"
 
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,13 @@ public:
     /// The folder to start from, by controlDict's startFrom (startTime: the folder whose value
     /// equals startTime; latestTime: the last). Error when there is none.
     TimeFolder startFolder() const;
+
+    /// What a run killed while writing leaves behind, tidied before a solver starts: stale
+    /// temporaries of atomic writes (".<file>.tmp<pid>" in the case root and the time
+    /// folders) are removed, time folders without particles.vtp reported (a restart skips
+    /// them), and particles.pvd rebuilt from the time folders. Writes one warning line per
+    /// thing found to `warnings`; returns their number.
+    int tidyInterruptedWrites(std::ostream& warnings) const;
 
     /// Name of the time folder for time t, with controlDict's timePrecision.
     std::string timeName(scalar t) const { return ISPH::timeName(t, time_.timePrecision); }

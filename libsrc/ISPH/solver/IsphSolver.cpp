@@ -138,7 +138,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     }
     viscous_ = nuMax_ > 0;
 
-    // Start time folder.
+    // Start time folder, after tidying what a killed run left.
+    runCase.tidyInterruptedWrites(std::cerr);
     const TimeFolder start = runCase.startFolder();
     time_ = start.value;
     // The step count continues with the restart: what happens every N steps (reordering,
