@@ -14,9 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <regex>
 #include <sstream>
 
 using namespace ISPH;
@@ -37,10 +35,8 @@ Result runAt(scalar dp, int steps, const std::string& solver)
     tutorial.set("system/controlDict", "progressInterval", "1e9");
     if (solver != "BiCGSTAB")
     {
-        // AMG needs no preconditioner entry (pCorr copies p with $p).
-        const std::string text = std::regex_replace(tutorial.text("system/isphSolution"),
-                                                    std::regex("preconditioner\\s+Jacobi;"), "");
-        std::ofstream(tutorial.path("system/isphSolution")) << text;
+        // AMG is its own preconditioner (pCorr copies p with $p).
+        tutorial.remove("system/isphSolution", "solvers.p.preconditioner");
         tutorial.set("system/isphSolution", "solvers.p.solver", solver);
     }
     if (tutorial.run("blockParticles") != 0)

@@ -15,9 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <regex>
 #include <string>
 
 using namespace ISPH;
@@ -40,9 +38,7 @@ int main(int argc, char** argv)
         tutorial.set("system/controlDict", "writeInterval", "0.01");
         if (solver == "BoomerAMG")
         {
-            const std::string text = std::regex_replace(
-                tutorial.text("system/isphSolution"), std::regex("preconditioner\\s+Jacobi;"), "");
-            std::ofstream(tutorial.path("system/isphSolution")) << text;
+            tutorial.remove("system/isphSolution", "solvers.p.preconditioner");
             tutorial.set("system/isphSolution", "solvers.p.solver", solver);
         }
         if (tutorial.run("blockParticles") != 0)

@@ -54,6 +54,14 @@ public:
         dictionary.write();
     }
 
+    /// Removes the entry of `file` named by a dotted path (every occurrence of it).
+    void remove(const std::string& file, const std::string& entry)
+    {
+        DictionaryFile dictionary(path(file));
+        dictionary.remove(entry);
+        dictionary.write();
+    }
+
     /// Runs an application of the suite, with `arguments` (default: -case <this case>), its
     /// output in log.<application>; returns its exit status (-1 if it did not exit normally).
     int run(const std::string& application, const std::string& arguments = "") const

@@ -350,12 +350,14 @@ TEST(SolverVerification, SignalStopsTheRunCleanly)
     tutorial.set("system/controlDict", "writeInterval", "100");
     tutorial.set("system/controlDict", "progressInterval", "0");
     ASSERT_EQ(tutorial.run("blockParticles"), 0);
-    // The signal is sent once the log shows a progress line (the run is in its time loop).
+    // The signal is sent once the log shows a progress line (the run is in its time loop, the
+    // handler installed), however long that takes on a loaded machine; the run cannot end
+    // first (endTime 100 s).
     const std::string log = tutorial.path("log.ispHMudFoam");
-    const std::string command = std::string(ISPH_BINARY_DIR) + "/bin/ispHMudFoam -case " +
-                                tutorial.path() + " > " + log +
-                                " 2>&1 & pid=$!; for i in $(seq 600); do grep -q '^Time = ' " +
-                                log + " && break; sleep 0.1; done; kill -INT $pid; wait $pid";
+    const std::string command =
+        std::string(ISPH_BINARY_DIR) + "/bin/ispHMudFoam -case " + tutorial.path() + " > " + log +
+        " 2>&1 & pid=$!; while kill -0 $pid 2>/dev/null && ! grep -q '^Time = ' " + log +
+        "; do sleep 0.1; done; kill -INT $pid; wait $pid";
     ASSERT_EQ(WEXITSTATUS(std::system(command.c_str())), 0) << tutorial.log("ispHMudFoam");
     EXPECT_NE(tutorial.log("ispHMudFoam").find("Stopped by signal"), std::string::npos)
         << tutorial.log("ispHMudFoam");

@@ -35,7 +35,8 @@ scalar SurfaceElevation::elevation(const ParticleSet& particles, scalar x) const
 {
     const scalar support = discretisation_.kernel().supportRadius();
     // The fluid particles within the support of the line, and their vertical extent.
-    std::vector<std::size_t> near;
+    std::vector<std::size_t>& near = near_;
+    near.clear();
     scalar top = -std::numeric_limits<scalar>::max();
     scalar bottom = std::numeric_limits<scalar>::max();
     for (std::size_t i = 0; i < particles.size(); ++i)

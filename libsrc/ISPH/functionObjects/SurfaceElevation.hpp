@@ -30,6 +30,7 @@ private:
     const Discretisation& discretisation_;
     std::vector<scalar> gauges_;
     std::ofstream* file_;
+    mutable std::vector<std::size_t> near_; // the fluid particles near a gauge's line
 };
 
 } // namespace ISPH

@@ -236,35 +236,27 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
 
 LinearSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure)
 {
-    return solveWith(*solver_, controls_, pressure);
+    return solveWith(*solver_, solvedSinceAssembly_, controls_, pressure);
 }
 
 LinearSolver::SolveResult PressurePoissonEquation::solveCorrection(std::vector<scalar>& increment)
 {
-    if (!correctionSolver_)
-    {
-        return solveWith(*solver_, correctionControls_, increment);
-    }
-    if (correctedSinceAssembly_)
-    {
-        correctionSolver_->keepPreconditioner();
-    }
-    correctedSinceAssembly_ = true;
-    return solveWith(*correctionSolver_, correctionControls_, increment);
+    return correctionSolver_
+               ? solveWith(*correctionSolver_, correctedSinceAssembly_, correctionControls_,
+                           increment)
+               : solveWith(*solver_, solvedSinceAssembly_, correctionControls_, increment);
 }
 
 LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solver,
+                                                             bool& solvedThisMatrix,
                                                              const LinearSolver::Controls& controls,
                                                              std::vector<scalar>& pressure)
 {
-    if (&solver == solver_.get())
+    if (solvedThisMatrix)
     {
-        if (solvedSinceAssembly_)
-        {
-            solver.keepPreconditioner(); // the matrix is the one of the last solve
-        }
-        solvedSinceAssembly_ = true;
+        solver.keepPreconditioner(); // the matrix is the one of this solver's last solve
     }
+    solvedThisMatrix = true;
     solver.setControls(controls);
     x_.resize(rows_);
     for (int row = 0; row < rows_; ++row)

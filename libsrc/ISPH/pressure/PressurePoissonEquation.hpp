@@ -69,7 +69,9 @@ public:
     const std::vector<int>& rowOf() const { return rowOf_; }
 
 private:
-    LinearSolver::SolveResult solveWith(LinearSolver& solver,
+    /// Solves with `solver`, which keeps its preconditioner when `solvedThisMatrix` says it
+    /// has solved the current matrix before (and then records that it has).
+    LinearSolver::SolveResult solveWith(LinearSolver& solver, bool& solvedThisMatrix,
                                         const LinearSolver::Controls& controls,
                                         std::vector<scalar>& pressure);
 
@@ -85,8 +87,8 @@ private:
     int rows_ = 0;
     bool singular_ = false;            // no Dirichlet node: pressure defined up to a constant
     bool dirichlet_ = false;           // a free surface: mirror terms, the matrix is not symmetric
-    bool solvedSinceAssembly_ = false; // later solves of this matrix keep the preconditioner
-    bool correctedSinceAssembly_ = false;
+    bool solvedSinceAssembly_ = false; // solver_ has solved the current matrix
+    bool correctedSinceAssembly_ = false; // correctionSolver_ has
     scalar divergenceRms_ = 0;
 };
 

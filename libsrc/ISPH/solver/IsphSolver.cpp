@@ -49,13 +49,40 @@ Dictionary readWrittenBySetUp(const Case& runCase, const std::string& relative)
     return runCase.readDict(relative);
 }
 
-/// The start state must be finite and inside the domain: name the file, the array and the
-/// particle rather than let the first step report a blow-up.
+const char* const outsideDomain = "the domain";
+
+/// Why particle i is not a valid state: the first array holding a value that is not finite,
+/// or outsideDomain when the particle lies outside the domain; nullptr when it is valid.
+/// Checked at the start and after every step.
+const char* invalidState(const ParticleSet& particles, const Domain& domain, std::size_t i)
+{
+    const std::pair<const char*, scalar> values[] = {{"Points (x)", particles.x[i]},
+                                                     {"Points (z)", particles.z[i]},
+                                                     {"U (x)", particles.u[i]},
+                                                     {"U (z)", particles.w[i]},
+                                                     {"p", particles.p[i]}};
+    for (const auto& [array, value] : values)
+    {
+        if (!std::isfinite(value))
+        {
+            return array;
+        }
+    }
+    return domain.contains(particles.x[i], particles.z[i]) ? nullptr : outsideDomain;
+}
+
+/// The start state must be valid: name the file, the array and the particle rather than let
+/// the first step report a blow-up.
 void checkStartState(const ParticleSet& particles, const Domain& domain, const Phases& phases,
                      const std::string& file)
 {
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
+        const char* invalid = invalidState(particles, domain, i);
+        if (particles.phase[i] < phases.size() && !invalid)
+        {
+            continue;
+        }
         const std::string particle = file + ": particle " + std::to_string(particles.id[i]);
         if (particles.phase[i] >= phases.size())
         {
@@ -63,25 +90,13 @@ void checkStartState(const ParticleSet& particles, const Domain& domain, const P
                              " but transportProperties lists " + std::to_string(phases.size()) +
                              " phases");
         }
-        const std::pair<const char*, scalar> values[] = {{"Points (x)", particles.x[i]},
-                                                         {"Points (z)", particles.z[i]},
-                                                         {"U (x)", particles.u[i]},
-                                                         {"U (z)", particles.w[i]},
-                                                         {"p", particles.p[i]}};
-        for (const auto& [array, value] : values)
+        if (invalid != outsideDomain)
         {
-            if (!std::isfinite(value))
-            {
-                throw FatalError(particle + ": array " + array + " is not a finite number (" +
-                                 formatScalar(value) + ")");
-            }
+            throw FatalError(particle + ": array " + invalid + " is not a finite number");
         }
-        if (!domain.contains(particles.x[i], particles.z[i]))
-        {
-            throw FatalError(particle + " at (" + formatScalar(particles.x[i]) + " " +
-                             formatScalar(particles.z[i]) +
-                             ") lies outside the domain of constant/domain");
-        }
+        throw FatalError(particle + " at (" + formatScalar(particles.x[i]) + " " +
+                         formatScalar(particles.z[i]) +
+                         ") lies outside the domain of constant/domain");
     }
 }
 } // namespace
@@ -160,6 +175,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     models_ =
         std::make_unique<ParticleModels>(solution_, discretisation_, domain_, particles_, report_);
     functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
+    if (functions_->size())
+    {
+        stages_.functions = report_.addStage("function objects");
+    }
+    stages_.output = report_.addStage("output");
 
     schemes_.reportUnused(std::cerr);
     solution_.reportUnused(std::cerr);
@@ -413,11 +433,8 @@ void IsphSolver::checkState() const
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i)
     {
-        const bool finite = std::isfinite(particles_.x[i]) && std::isfinite(particles_.z[i]) &&
-                            std::isfinite(particles_.u[i]) && std::isfinite(particles_.w[i]) &&
-                            std::isfinite(particles_.p[i]);
-        const bool inside = domain_.contains(particles_.x[i], particles_.z[i]);
-        if (finite && inside)
+        const char* invalid = invalidState(particles_, domain_, i);
+        if (!invalid)
         {
             continue;
         }
@@ -427,7 +444,8 @@ void IsphSolver::checkState() const
                 << " of phase '" << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i]
                 << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
                 << particles_.w[i] << ") and pressure " << particles_.p[i] << " "
-                << (finite ? "left the domain (constant/domain)" : "is not a number")
+                << (invalid == outsideDomain ? "left the domain (constant/domain)"
+                                             : "is not a number")
                 << "; last PPE solve: " << lastIterations_ << " iterations, residual "
                 << lastResidual_
                 << ". The time folders written so far are intact; lower maxCo or dp, or switch on "
@@ -438,15 +456,15 @@ void IsphSolver::checkState() const
 
 void IsphSolver::write()
 {
-    const StageId stage = report_.addStage("output");
-    auto timer = report_.time(stage);
+    auto timer = report_.time(stages_.output);
     const std::string name = case_.timeName(time_);
     std::filesystem::create_directories(case_.path(name));
-    ParticleSet output = particles_;
-    extrapolateBoundaryPressure(*neighbours_, particles_, g_, output.p);
-    const std::vector<scalar> surface(fields_.freeSurface.begin(), fields_.freeSurface.end());
-    writeParticles(case_.path(name + "/particles.vtp"), output, time_,
-                   {{"freeSurface", &surface}, {"numberDensity", &fields_.sigma}}, stepIndex_);
+    output_ = particles_; // reuses the arrays of the last write
+    extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
+    surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
+    writeParticles(case_.path(name + "/particles.vtp"), output_, time_,
+                   {{"freeSurface", &surfaceOutput_}, {"numberDensity", &fields_.sigma}},
+                   stepIndex_);
     writeCollection(case_.root());
     functions_->write();
     log_ << "Wrote time " << name << std::endl;
@@ -461,7 +479,6 @@ void IsphSolver::run(long stepLimit)
     const scalar endTime = control.endTime;
     WriteSchedule schedule(control, time_);
     const scalar eps = schedule.tolerance();
-    const StageId functionStage = functions_->size() ? report_.addStage("function objects") : -1;
     const long lastStep = stepLimit > 0 ? stepIndex_ + stepLimit : -1;
     while (time_ < endTime - eps)
     {
@@ -474,9 +491,9 @@ void IsphSolver::run(long stepLimit)
                              "are intact");
         }
         step(schedule.limitDeltaT(time_, dt));
-        if (functionStage >= 0)
+        if (stages_.functions >= 0)
         {
-            auto timer = report_.time(functionStage);
+            auto timer = report_.time(stages_.functions);
             functions_->execute({particles_, fields_, phases_, g_, time_}, stepIndex_);
         }
         const bool limitReached = stepIndex_ == lastStep;

@@ -60,6 +60,7 @@ private:
     struct Stages
     {
         StageId neighbours, density, predictor, freeSurface, ppeAssembly, ppeSolve, corrector;
+        StageId functions = -1, output = -1; // after the models' stages
     };
 
     scalar nextDeltaT() const;
@@ -103,6 +104,8 @@ private:
     int lastIterations_ = 0;
     scalar lastResidual_ = 0;
     std::size_t surfaceCount_ = 0;
+    ParticleSet output_;                // the state as written (wall pressure extrapolated)
+    std::vector<scalar> surfaceOutput_; // the free-surface flags as an output array
 };
 
 } // namespace ISPH
