@@ -32,7 +32,11 @@ ParticleModels::ParticleModels(const Dictionary& solution, const Discretisation&
 
 void ParticleModels::add(const word& type, const std::string& context, const ModelSetup& setup)
 {
-    auto model = ParticleModel::New(type, context, setup);
+    add(ParticleModel::New(type, context, setup));
+}
+
+void ParticleModels::add(std::unique_ptr<ParticleModel> model)
+{
     const StageId stage = report_.addStage(model->type());
     models_.push_back({std::move(model), stage});
 }

@@ -32,6 +32,10 @@ public:
     /// Each model's constraint, with the periodic wrap after it.
     void constrainPositions(StepContext& step);
 
+    /// Adds a model the solver builds itself (one that needs more than ModelSetup, e.g. the
+    /// rheology of the phases), timed under its type name.
+    void add(std::unique_ptr<ParticleModel> model);
+
     /// The models' types in calling order, separated by ", " ("none" without models).
     std::string names() const;
     std::size_t size() const { return models_.size(); }

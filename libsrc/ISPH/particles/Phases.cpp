@@ -26,18 +26,27 @@ Phases::Phases(const Dictionary& transportProperties)
         Phase phase;
         phase.name = name;
         phase.rho = phaseDict.get<scalar>("rho");
-        phase.nu = phaseDict.get<scalar>("nu");
         phase.dict = &phaseDict;
         if (!(phase.rho > 0))
         {
             phaseDict.error("rho", "density must be positive");
         }
-        if (!(phase.nu >= 0))
-        {
-            phaseDict.error("nu", "viscosity must not be negative");
-        }
+        phase.viscosity = ViscosityModel::New(phaseDict, phase.rho);
+        phase.nu = phase.viscosity->muMax() / phase.rho;
         phases_.push_back(phase);
     }
+}
+
+bool Phases::newtonian() const
+{
+    for (const auto& phase : phases_)
+    {
+        if (!phase.viscosity->newtonian())
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 std::size_t Phases::index(const word& name, const Dictionary& dict,

@@ -197,9 +197,13 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
                 continue;
             }
             const scalar volume = 1 / fields.sigma[j];
-            // Eq. 8's viscosity weight; an inviscid pair (mu = 0) takes the plain average.
+            // Eq. 8's viscosity weight across an interface; a pair of one phase (whose
+            // apparent viscosities differ with a non-Newtonian model) and an inviscid pair
+            // (mu = 0) take the plain average, as the paper says after eq. 8.
             const scalar muSum = fields.mu[i] + fields.mu[j];
-            const scalar share = muSum > 0 ? 2 * fields.mu[j] / muSum : 1.0;
+            const scalar share = muSum > 0 && particles.phase[i] != particles.phase[j]
+                                     ? 2 * fields.mu[j] / muSum
+                                     : 1.0;
             const scalar c = volume * list.dWdr[k] / list.r[k]; // grad W = c (dx, dz)
             const scalar du = share * (u[j] - u[i]);
             const scalar dw = share * (w[j] - w[i]);

@@ -71,6 +71,13 @@ const char* invalidState(const ParticleSet& particles, const Domain& domain, std
     return domain.contains(particles.x[i], particles.z[i]) ? nullptr : outsideDomain;
 }
 
+/// isphSchemes `viscosity`: explicit (the default) or implicit (viscous/ImplicitViscosity.hpp).
+bool readImplicitViscosity(const Dictionary& schemes)
+{
+    return schemes.getWordOrDefault("viscosity", {"explicit", "implicit"}, "explicit") ==
+           "implicit";
+}
+
 /// The start state must be valid: name the file, the array and the particle rather than let
 /// the first step report a blow-up.
 void checkStartState(const ParticleSet& particles, const Domain& domain, const Phases& phases,
@@ -107,7 +114,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
       phases_(runCase.readDict("constant/transportProperties")), g_(runCase.readGravity()),
       domain_(Domain::read(readWrittenBySetUp(runCase, "constant/domain"))),
       discretisation_(schemes_.subDict("kernel"), domain_.dp),
-      timeStep_(runCase.controlDict(), runCase.time().deltaT),
+      implicitViscosity_(readImplicitViscosity(schemes_)),
+      timeStep_(runCase.controlDict(), runCase.time().deltaT, !implicitViscosity_),
       report_(log, runCase.time().startTime, runCase.time().endTime,
               runCase.controlDict().getOrDefault<scalar>("progressInterval", 5.0))
 {
@@ -152,6 +160,18 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         nuMax_ = std::max(nuMax_, phases_[p].nu);
     }
     viscous_ = nuMax_ > 0;
+    viscousTerm_ = ViscousTerm::read(schemes_, domain_.dp);
+    const Dictionary& solvers = solution_.subDict("solvers");
+    if (viscous_ && implicitViscosity_)
+    {
+        if (!solvers.isDict("U"))
+        {
+            schemes_.error("viscosity", "implicit viscosity needs the solver of its system in "
+                                        "system/isphSolution: solvers { U { solver CG; "
+                                        "preconditioner Jacobi; tolerance 1e-8; } }");
+        }
+        viscousStep_ = std::make_unique<ImplicitViscosity>(solvers.subDict("U"));
+    }
 
     // Start time folder, after tidying what a killed run left.
     runCase.tidyInterruptedWrites(std::cerr);
@@ -174,6 +194,18 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
                report_.addStage("corrector")};
     models_ =
         std::make_unique<ParticleModels>(solution_, discretisation_, domain_, particles_, report_);
+    if (viscousStep_)
+    {
+        stages_.viscousSolve = report_.addStage("viscous solve");
+    }
+    // Model only what the case needs: the strain rate and apparent viscosity exist only with a
+    // non-Newtonian phase.
+    if (!phases_.newtonian())
+    {
+        auto rheology = std::make_unique<Rheology>(phases_, schemes_, domain_.dp);
+        rheology_ = rheology.get();
+        models_->add(std::move(rheology));
+    }
     functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
     if (functions_->size())
     {
@@ -195,7 +227,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
          << "Pressure solver: " << ppe_->solver().method()
          << ", incompressibility correctors: " << nCorrectors_ << "\n"
          << "Free surface " << (freeSurface_ ? "on" : "off") << ", viscosity "
-         << (viscous_ ? "on" : "off") << "\n"
+         << (viscous_ ? "on" : "off")
+         << (viscous_ ? (viscousStep_ ? " (implicit, " + viscousStep_->solver().method() + ")"
+                                      : std::string(" (explicit)"))
+                      : std::string())
+         << "\n"
          << "Models: " << models_->names() << "\n"
          << "Function objects: " << functions_->names() << "\n"
          << "Starting from time " << time_ << "\n"
@@ -246,9 +282,11 @@ void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, 
 void IsphSolver::predictor(StepContext& step)
 {
     // u* = u^n + dt (g + (1/rho) div tau + the models' accelerations) (eq. 2 without
-    // pressure), r* = r^n + dt u*.
+    // pressure), r* = r^n + dt u*. With implicit viscosity the viscous term is taken at u*
+    // (backward Euler, viscous/ImplicitViscosity.hpp).
     const scalar dt = step.dt;
     const auto n = static_cast<long>(particles_.size());
+    auto timer = report_.time(stages_.predictor);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
@@ -259,9 +297,9 @@ void IsphSolver::predictor(StepContext& step)
         scratch_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
         scratch_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
     }
-    if (viscous_)
+    if (viscous_ && !viscousStep_)
     {
-        addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu, domain_.dp,
+        addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu, viscousTerm_,
                                scratch_.ax, scratch_.az);
     }
     models_->addAcceleration(step, scratch_.ax, scratch_.az);
@@ -273,6 +311,26 @@ void IsphSolver::predictor(StepContext& step)
             particles_.u[i] += dt * scratch_.ax[i];
             particles_.w[i] += dt * scratch_.az[i];
         }
+    }
+    if (viscousStep_)
+    {
+        auto viscousTimer = report_.time(stages_.viscousSolve);
+        const auto result = viscousStep_->solve(*neighbours_, particles_, fields_.sigma, fields_.mu,
+                                                viscousTerm_, dt);
+        failedViscousSolves_ = result.converged ? 0 : failedViscousSolves_ + 1;
+        if (failedViscousSolves_ >= maxFailedSolves_)
+        {
+            std::ostringstream message;
+            message << "the implicit viscous step did not converge for " << failedViscousSolves_
+                    << " steps in a row (last: " << result.iterations << " iterations, residual "
+                    << result.residual << ") at time " << time_
+                    << "; raise maxIter/tolerance of solvers { U } in system/isphSolution";
+            throw FatalError(message.str());
+        }
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+    {
         // Boundary particles move rigidly with their prescribed velocity.
         particles_.x[i] += dt * particles_.u[i];
         particles_.z[i] += dt * particles_.w[i];
@@ -400,10 +458,7 @@ void IsphSolver::step(scalar dt)
     StepContext context{*neighbours_, particles_, fields_, time_, dt};
     models_->correctProperties(context);
     models_->moveBoundaries(context);
-    {
-        auto timer = report_.time(stages_.predictor);
-        predictor(context);
-    }
+    predictor(context);
     updateNeighbours(); // at the intermediate positions r*
     {
         auto timer = report_.time(stages_.freeSurface);
@@ -462,9 +517,15 @@ void IsphSolver::write()
     output_ = particles_; // reuses the arrays of the last write
     extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
-    writeParticles(case_.path(name + "/particles.vtp"), output_, time_,
-                   {{"freeSurface", &surfaceOutput_}, {"numberDensity", &fields_.sigma}},
-                   stepIndex_);
+    std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
+                                    {"numberDensity", &fields_.sigma}};
+    if (rheology_ && rheology_->strainRate().size() == particles_.size())
+    {
+        // The apparent viscosity and the shear rate of the last step's update.
+        arrays.push_back({"mu", &fields_.mu});
+        arrays.push_back({"strainRate", &rheology_->strainRate()});
+    }
+    writeParticles(case_.path(name + "/particles.vtp"), output_, time_, arrays, stepIndex_);
     writeCollection(case_.root());
     functions_->write();
     log_ << "Wrote time " << name << std::endl;

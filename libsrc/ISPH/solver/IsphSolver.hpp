@@ -18,8 +18,11 @@
 #include "ISPH/particles/ParticleSet.hpp"
 #include "ISPH/particles/Phases.hpp"
 #include "ISPH/pressure/PressurePoissonEquation.hpp"
+#include "ISPH/rheology/Rheology.hpp"
 #include "ISPH/solver/TimeStepControl.hpp"
 #include "ISPH/sph/Discretisation.hpp"
+#include "ISPH/viscous/ImplicitViscosity.hpp"
+#include "ISPH/viscous/LaminarViscosity.hpp"
 
 #include <iosfwd>
 #include <memory>
@@ -60,6 +63,7 @@ private:
     struct Stages
     {
         StageId neighbours, density, predictor, freeSurface, ppeAssembly, ppeSolve, corrector;
+        StageId viscousSolve = -1;           // with implicit viscosity only
         StageId functions = -1, output = -1; // after the models' stages
     };
 
@@ -68,6 +72,7 @@ private:
     void setViscosity();
     void updateNeighbours();
     void correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt);
+    /// Eq. 2 without pressure, timed as the predictor (and the implicit viscous solve).
     void predictor(StepContext& step);
     void projection(scalar dt);
     void incompressibilityCorrection(scalar dt);
@@ -87,12 +92,17 @@ private:
     std::unique_ptr<PressurePoissonEquation> ppe_;
     std::optional<FreeSurface> freeSurface_;
     PressureGradientOptions pressureGradient_;
+    bool implicitViscosity_; // isphSchemes `viscosity implicit`
     TimeStepControl timeStep_;
     RunReport report_;
     Stages stages_;
     std::unique_ptr<ParticleModels> models_;
     std::unique_ptr<FunctionObjectList> functions_;
     bool viscous_ = false;
+    ViscousTerm viscousTerm_;
+    std::unique_ptr<ImplicitViscosity> viscousStep_; // null unless viscosity implicit
+    const Rheology* rheology_ = nullptr;             // null when every phase is Newtonian
+    int failedViscousSolves_ = 0;
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;

@@ -7,9 +7,9 @@
 namespace ISPH
 {
 
-TimeStepControl::TimeStepControl(const Dictionary& dict, scalar deltaT)
-    : adjust_(dict.getOrDefault<bool>("adjustTimeStep", true)), fixed_(deltaT),
-      maxCo_(dict.getOrDefault<scalar>("maxCo", 0.1)),
+TimeStepControl::TimeStepControl(const Dictionary& dict, scalar deltaT, bool viscousLimit)
+    : adjust_(dict.getOrDefault<bool>("adjustTimeStep", true)), viscousLimit_(viscousLimit),
+      fixed_(deltaT), maxCo_(dict.getOrDefault<scalar>("maxCo", 0.1)),
       viscousNumber_(dict.getOrDefault<scalar>("viscousNumber", 0.1)),
       maxDeltaT_(dict.getOrDefault<scalar>("maxDeltaT", deltaT))
 {
@@ -43,8 +43,8 @@ scalar TimeStepControl::deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp
     {
         movement = travel / uMax;
     }
-    const scalar viscous =
-        nuMax > 0 ? viscousNumber_ * dp * dp / nuMax : std::numeric_limits<scalar>::max();
+    const scalar viscous = viscousLimit_ && nuMax > 0 ? viscousNumber_ * dp * dp / nuMax
+                                                      : std::numeric_limits<scalar>::max();
     return std::min({movement, viscous, maxDeltaT_});
 }
 

@@ -3,8 +3,9 @@
 //   adjustTimeStep yes; maxCo 0.1; viscousNumber 0.1; maxDeltaT 1e-3;
 // dt <= min(maxCo L0 / U_max, viscousNumber L0^2 / nu_max, maxDeltaT). The movement limit is
 // taken with the body force included, U dt + |g| dt^2 / 2 <= maxCo L0, so that a fluid
-// starting at rest (U_max = 0) still gets a bounded first step. Without adjustTimeStep the
-// step is controlDict's deltaT.
+// starting at rest (U_max = 0) still gets a bounded first step. With an implicit viscous step
+// (isphSchemes `viscosity implicit`, viscous/ImplicitViscosity.hpp) the viscous limit is
+// dropped. Without adjustTimeStep the step is controlDict's deltaT.
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -14,7 +15,8 @@ namespace ISPH
 class TimeStepControl
 {
 public:
-    TimeStepControl(const Dictionary& controlDict, scalar deltaT);
+    /// `viscousLimit` false drops the viscous limit (implicit viscosity).
+    TimeStepControl(const Dictionary& controlDict, scalar deltaT, bool viscousLimit = true);
 
     /// The step for the largest particle speed uMax, largest kinematic viscosity nuMax,
     /// body force magnitude gMag and particle spacing dp.
@@ -24,6 +26,7 @@ public:
 
 private:
     bool adjust_;
+    bool viscousLimit_;
     scalar fixed_;
     scalar maxCo_;
     scalar viscousNumber_;

@@ -4,6 +4,7 @@
 
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/rheology/Papanastasiou.hpp"
 
 #include <algorithm>
 #include <string>
@@ -79,10 +80,7 @@ scalar papanastasiouViscosity(scalar gammaDot, scalar muB, scalar tauY, scalar m
         throw FatalError("Papanastasiou viscosity: the shear rate " + formatScalar(gammaDot) +
                          " is negative");
     }
-    // (1 - exp(-x)) / x with x = m gammaDot, without cancellation for small x; its limit is 1.
-    const scalar x = m * gammaDot;
-    const scalar factor = x == 0 ? 1 : -std::expm1(-x) / x;
-    return muB + tauY * m * factor;
+    return muB + papanastasiouYieldViscosity(gammaDot, tauY, m);
 }
 
 } // namespace ISPH

@@ -284,8 +284,10 @@ void viscousAcceleration(LatticePatch& patch, Velocity u, std::vector<scalar>& a
     patch.particles.w.assign(patch.particles.size(), 0.0);
     ax.assign(patch.particles.size(), 0.0);
     az.assign(patch.particles.size(), 0.0);
-    addViscousAcceleration(patch.list, patch.particles, patch.fields.sigma, patch.fields.mu, dp, ax,
-                           az);
+    ViscousTerm term;
+    term.dp = dp;
+    addViscousAcceleration(patch.list, patch.particles, patch.fields.sigma, patch.fields.mu, term,
+                           ax, az);
 }
 
 /// Water in a channel periodic in x (20 dp long, 10 dp deep) on a no-slip floor at z = 0: a
