@@ -6,6 +6,7 @@
 #include "ISPH/theory/DamBreak.hpp"
 #include "ISPH/theory/StartupFlows.hpp"
 #include "ISPH/theory/TaylorGreen.hpp"
+#include "SolverRuns.hpp"
 #include "StandingWave.hpp"
 #include "TutorialCase.hpp"
 
@@ -19,35 +20,15 @@
 #include <vector>
 
 using namespace ISPH;
+using ISPH::testing::maxVelocityError;
+using ISPH::testing::readTime;
+using ISPH::testing::runCase;
+using ISPH::testing::stateDifference;
+using ISPH::testing::summaryValue;
 using ISPH::testing::TutorialCase;
 
 namespace
 {
-
-ParticleSet readTime(const TutorialCase& tutorial, const std::string& name, scalar* time = nullptr)
-{
-    return readParticles(tutorial.path(name + "/particles.vtp"), time);
-}
-
-void runCase(TutorialCase& tutorial)
-{
-    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
-    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
-}
-
-/// Largest |u - u_exact(z, t)| of the fluid particles.
-template <class Exact> scalar maxVelocityError(const ParticleSet& particles, Exact exact)
-{
-    scalar error = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] == ParticleKind::fluid)
-        {
-            error = std::max(error, std::abs(particles.u[i] - exact(particles.z[i])));
-        }
-    }
-    return error;
-}
 
 /// Runs a start-up flow tutorial and checks u at the five times of Morris et al. (1997).
 template <class Exact> void checkStartUpFlow(const std::string& name, Exact exact)
@@ -161,9 +142,7 @@ TEST(SolverVerification, PoiseuilleConvergesWithResolution)
             particles, [t](scalar z) { return poiseuilleStartupVelocity(z, t, 1e-4, 1e-6, 1e-3); });
         errors[n++] = error;
         // Error against cost: the solver's own wall time from its run summary.
-        const std::string log = tutorial.log("ispHMudFoam");
-        const auto at = log.find("wall time            = ");
-        const double wall = at == std::string::npos ? 0.0 : std::atof(log.c_str() + at + 23);
+        const double wall = summaryValue(tutorial.log("ispHMudFoam"), "wall time");
         std::printf("Poiseuille, %d across: L-inf error %.3e of the steady maximum in %.2f s\n",
                     across, error / 1.25e-5, wall);
         if (previous > 0)
@@ -282,27 +261,6 @@ TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
         }
     }
 }
-
-namespace
-{
-/// Largest difference of positions and velocities between two states, matched by id.
-std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const ParticleSet& b)
-{
-    std::vector<std::size_t> ofId(a.size());
-    for (std::size_t i = 0; i < b.size(); ++i)
-    {
-        ofId[static_cast<std::size_t>(b.id[i])] = i;
-    }
-    scalar position = 0, velocity = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-    {
-        const std::size_t j = ofId[static_cast<std::size_t>(a.id[i])];
-        position = std::max({position, std::abs(a.x[i] - b.x[j]), std::abs(a.z[i] - b.z[j])});
-        velocity = std::max({velocity, std::abs(a.u[i] - b.u[j]), std::abs(a.w[i] - b.w[j])});
-    }
-    return {position, velocity};
-}
-} // namespace
 
 // A run stopped after a chosen number of steps (ispHMudFoam -steps N) and continued with
 // `startFrom latestTime` reaches the state of the uninterrupted run exactly (positions and

@@ -16,10 +16,16 @@ struct StepScratch
     std::vector<scalar> uOld, wOld;        // velocities at the start of the step
     std::vector<scalar> ax, az;            // an acceleration
     std::vector<scalar> pressureIncrement; // delta P of a correction sweep (eq. 12)
+    // With implicit viscosity only: the pressure acceleration -grad P / rho of the previous
+    // step (projection and sweeps), which the viscous step carries (IsphSolver::predictor).
+    // The one array here that outlives a step: it follows a reordering and is written with
+    // the time folders, so that a restart continues exactly.
+    std::vector<scalar> pressureAx, pressureAz;
 
     void resize(std::size_t n)
     {
-        for (auto* array : {&xOld, &zOld, &uOld, &wOld, &ax, &az, &pressureIncrement})
+        for (auto* array :
+             {&xOld, &zOld, &uOld, &wOld, &ax, &az, &pressureIncrement, &pressureAx, &pressureAz})
         {
             array->resize(n, 0.0);
         }

@@ -196,7 +196,10 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
                     });
 }
 
-ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex)
+namespace
+{
+/// The PolyData of a particle file; errors name the file.
+vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
 {
     if (!std::filesystem::exists(path))
     {
@@ -209,11 +212,30 @@ ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex
     }
     reader->SetFileName(path.c_str());
     reader->Update();
-    vtkPolyData* poly = reader->GetOutput();
+    vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
     if (!poly || !poly->GetPoints())
     {
         throw FatalError("'" + path + "' holds no particles");
     }
+    return poly;
+}
+} // namespace
+
+std::vector<scalar> readParticleArray(const std::string& path, const std::string& name)
+{
+    const vtkSmartPointer<vtkPolyData> poly = readPolyData(path);
+    vtkDataArray* array = optionalArray(poly->GetPointData(), name.c_str(), 1, path);
+    std::vector<scalar> values;
+    for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+    {
+        values.push_back(array->GetComponent(i, 0));
+    }
+    return values;
+}
+
+ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex)
+{
+    const vtkSmartPointer<vtkPolyData> poly = readPolyData(path);
     const vtkIdType n = poly->GetNumberOfPoints();
     vtkPointData* data = poly->GetPointData();
     vtkDataArray* velocity = requireArray(data, "U", 3, path);

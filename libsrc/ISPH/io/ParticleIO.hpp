@@ -34,6 +34,11 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
 ParticleSet readParticles(const std::string& path, scalar* time = nullptr,
                           long* timeIndex = nullptr);
 
+/// The scalar point-data array `name` of a particle file (one of writeParticles' `extra`
+/// arrays), in the file's particle order; empty when the file has none. Throws FatalError like
+/// readParticles for a missing or unreadable file, or an array of more than one component.
+std::vector<scalar> readParticleArray(const std::string& path, const std::string& name);
+
 /// Rewrites <caseDir>/particles.pvd atomically listing every time folder of the case that
 /// holds particles.vtp, in time order.
 void writeCollection(const std::string& caseDir);

@@ -8,9 +8,9 @@
 //                          kernel-weighted mean sum_j W_ij gammaDot_ij / sum_j W_ij (the paper
 //                          does not say how the pair values combine; this is the Shepard mean).
 //                          A pair sees only the projection of the gradient on its direction:
-//                          on a simple shear u = S z the mean is about 0.73 S on an isotropic
-//                          support (the angular mean of |e_z| sqrt(1 + e_x^2)), which is why the
-//                          paper prefers approach II.
+//                          on a simple shear u = S z the mean is 0.73 S on an isotropic support
+//                          (the angular mean of |e_z| sqrt(1 + e_x^2)) and 0.61 S on the square
+//                          lattice at h = 1.3 dp: why the paper prefers approach II.
 //   strainRate support;    approach II (the default): the velocity gradient of particle i from
 //                          its whole support, eqs. 38-39,
 //                          grad u_i = sum_j V_j (u_j - u_i) (x) grad W_ij ,  V_j = m_j/rho_j =

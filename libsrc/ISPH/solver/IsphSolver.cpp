@@ -71,6 +71,18 @@ const char* invalidState(const ParticleSet& particles, const Domain& domain, std
     return domain.contains(particles.x[i], particles.z[i]) ? nullptr : outsideDomain;
 }
 
+/// array[i] <- array[order[i]], through `buffer`.
+void reorderArray(const std::vector<std::size_t>& order, std::vector<scalar>& array,
+                  std::vector<scalar>& buffer)
+{
+    buffer.resize(array.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+    {
+        buffer[i] = array[order[i]];
+    }
+    array.swap(buffer);
+}
+
 /// isphSchemes `viscosity`: explicit (the default) or implicit (viscous/ImplicitViscosity.hpp).
 bool readImplicitViscosity(const Dictionary& schemes)
 {
@@ -183,6 +195,20 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     checkStartState(particles_, domain_, phases_, runCase.path(start.name + "/particles.vtp"));
     fields_.resize(particles_.size());
     scratch_.resize(particles_.size());
+    if (viscousStep_)
+    {
+        // The previous step's pressure acceleration, which the implicit viscous step carries.
+        const std::string file = runCase.path(start.name + "/particles.vtp");
+        for (auto [name, array] : {std::pair{"pressureAccelerationX", &scratch_.pressureAx},
+                                   std::pair{"pressureAccelerationZ", &scratch_.pressureAz}})
+        {
+            std::vector<scalar> stored = readParticleArray(file, name);
+            if (stored.size() == particles_.size())
+            {
+                *array = std::move(stored);
+            }
+        }
+    }
     setViscosity();
     neighbours_ = std::make_unique<NeighbourList>(domain_, discretisation_.table());
     neighbours_->setGradientScale(discretisation_.gradientScale());
@@ -259,7 +285,8 @@ void IsphSolver::setViscosity()
     }
 }
 
-void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt)
+void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt,
+                                 bool projection)
 {
     // Eq. 6: u <- u - dt (grad P / rho), with the wall condition of the velocity being projected.
     const auto n = static_cast<long>(particles_.size());
@@ -277,46 +304,84 @@ void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, 
         particles_.u[i] += dt * scratch_.ax[i];
         particles_.w[i] += dt * scratch_.az[i];
     }
+    if (viscousStep_)
+    {
+        // The step's pressure acceleration (projection plus sweeps), for the next viscous step.
+        const scalar keep = projection ? 0.0 : 1.0;
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            scratch_.pressureAx[i] = keep * scratch_.pressureAx[i] + scratch_.ax[i];
+            scratch_.pressureAz[i] = keep * scratch_.pressureAz[i] + scratch_.az[i];
+        }
+    }
 }
 
 void IsphSolver::predictor(StepContext& step)
 {
     // u* = u^n + dt (g + (1/rho) div tau + the models' accelerations) (eq. 2 without
     // pressure), r* = r^n + dt u*. With implicit viscosity the viscous term is taken at u*
-    // (backward Euler, viscous/ImplicitViscosity.hpp).
+    // (backward Euler, viscous/ImplicitViscosity.hpp), timed as its own stage.
     const scalar dt = step.dt;
     const auto n = static_cast<long>(particles_.size());
-    auto timer = report_.time(stages_.predictor);
+    {
+        auto timer = report_.time(stages_.predictor);
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        scratch_.xOld[i] = particles_.x[i];
-        scratch_.zOld[i] = particles_.z[i];
-        scratch_.uOld[i] = particles_.u[i];
-        scratch_.wOld[i] = particles_.w[i];
-        scratch_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
-        scratch_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
-    }
-    if (viscous_ && !viscousStep_)
-    {
-        addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu, viscousTerm_,
-                               scratch_.ax, scratch_.az);
-    }
-    models_->addAcceleration(step, scratch_.ax, scratch_.az);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i)
-    {
-        if (particles_.kind[i] == ParticleKind::fluid)
+        for (long i = 0; i < n; ++i)
         {
-            particles_.u[i] += dt * scratch_.ax[i];
-            particles_.w[i] += dt * scratch_.az[i];
+            scratch_.xOld[i] = particles_.x[i];
+            scratch_.zOld[i] = particles_.z[i];
+            scratch_.uOld[i] = particles_.u[i];
+            scratch_.wOld[i] = particles_.w[i];
+            scratch_.ax[i] = particles_.kind[i] == ParticleKind::fluid ? g_.x : 0.0;
+            scratch_.az[i] = particles_.kind[i] == ParticleKind::fluid ? g_.z : 0.0;
+        }
+        if (viscous_ && !viscousStep_)
+        {
+            addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu,
+                                   viscousTerm_, scratch_.ax, scratch_.az);
+        }
+        models_->addAcceleration(step, scratch_.ax, scratch_.az);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            if (particles_.kind[i] == ParticleKind::fluid)
+            {
+                particles_.u[i] += dt * scratch_.ax[i];
+                particles_.w[i] += dt * scratch_.az[i];
+            }
         }
     }
     if (viscousStep_)
     {
-        auto viscousTimer = report_.time(stages_.viscousSolve);
+        // The viscous step carries the previous step's pressure acceleration a_p and gives it
+        // back after the solve: u* = BE(u~ + dt a_p) - dt a_p. The projection then applies the
+        // new pressure gradient as usual. Without it the steady state would depend on dt: a
+        // pressure gradient that stays (e.g. the wall's tangential Neumann pressure where a
+        // body force along a wall is carried by shear) would be taken through the viscous
+        // operator once per step, dt (dt nu / dp^2) times too strongly; with it a steady
+        // state of the step is the one of the explicit scheme, whatever dt.
+        auto timer = report_.time(stages_.viscousSolve);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            if (particles_.kind[i] == ParticleKind::fluid)
+            {
+                particles_.u[i] += dt * scratch_.pressureAx[i];
+                particles_.w[i] += dt * scratch_.pressureAz[i];
+            }
+        }
         const auto result = viscousStep_->solve(*neighbours_, particles_, fields_.sigma, fields_.mu,
                                                 viscousTerm_, dt);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i)
+        {
+            if (particles_.kind[i] == ParticleKind::fluid)
+            {
+                particles_.u[i] -= dt * scratch_.pressureAx[i];
+                particles_.w[i] -= dt * scratch_.pressureAz[i];
+            }
+        }
         failedViscousSolves_ = result.converged ? 0 : failedViscousSolves_ + 1;
         if (failedViscousSolves_ >= maxFailedSolves_)
         {
@@ -328,6 +393,7 @@ void IsphSolver::predictor(StepContext& step)
             throw FatalError(message.str());
         }
     }
+    auto timer = report_.time(stages_.predictor);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
@@ -373,7 +439,7 @@ void IsphSolver::projection(scalar dt)
     }
     // Corrector, eq. 6: u^{n+1} = u* - dt (grad P / rho).
     auto timer = report_.time(stages_.corrector);
-    correctVelocity(particles_.p, g_, dt);
+    correctVelocity(particles_.p, g_, dt, true);
 }
 
 void IsphSolver::incompressibilityCorrection(scalar dt)
@@ -409,7 +475,7 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
             lastIterations_ += result.iterations;
         }
         auto timer = report_.time(stages_.corrector);
-        correctVelocity(increment, vector{}, dt);
+        correctVelocity(increment, vector{}, dt, false);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i)
         {
@@ -452,6 +518,11 @@ void IsphSolver::step(scalar dt)
         auto timer = report_.time(stages_.neighbours);
         neighbours_->sortByCell(particles_);
         particles_.reorder(neighbours_->cellOrder());
+        if (viscousStep_)
+        {
+            reorderArray(neighbours_->cellOrder(), scratch_.pressureAx, scratch_.ax);
+            reorderArray(neighbours_->cellOrder(), scratch_.pressureAz, scratch_.ax);
+        }
         setViscosity();
     }
     updateNeighbours();
@@ -519,6 +590,12 @@ void IsphSolver::write()
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
     std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
                                     {"numberDensity", &fields_.sigma}};
+    if (viscousStep_)
+    {
+        // The state the next implicit viscous step needs (read back at a restart).
+        arrays.push_back({"pressureAccelerationX", &scratch_.pressureAx});
+        arrays.push_back({"pressureAccelerationZ", &scratch_.pressureAz});
+    }
     if (rheology_ && rheology_->strainRate().size() == particles_.size())
     {
         // The apparent viscosity and the shear rate of the last step's update.

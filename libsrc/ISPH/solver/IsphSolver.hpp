@@ -71,7 +71,8 @@ private:
     void checkState() const;
     void setViscosity();
     void updateNeighbours();
-    void correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt);
+    /// u <- u - dt grad(pressure)/rho; `projection`: the step's projection (else a sweep).
+    void correctVelocity(const std::vector<scalar>& pressure, vector g, scalar dt, bool projection);
     /// Eq. 2 without pressure, timed as the predictor (and the implicit viscous solve).
     void predictor(StepContext& step);
     void projection(scalar dt);

@@ -1,0 +1,76 @@
+#pragma once
+// What the tutorial-based solver tests share: running a case as a user would (blockParticles,
+// then ispHMudFoam), reading a time folder back, the error of a velocity profile and the
+// figures of the run summary.
+
+#include "ISPH/io/ParticleIO.hpp"
+#include "TutorialCase.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ISPH::testing
+{
+
+inline ParticleSet readTime(const TutorialCase& tutorial, const std::string& name,
+                            scalar* time = nullptr)
+{
+    return readParticles(tutorial.path(name + "/particles.vtp"), time);
+}
+
+/// blockParticles then ispHMudFoam; a failure of either is a fatal test failure with its log.
+inline void runCase(TutorialCase& tutorial)
+{
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+}
+
+/// Largest |u - u_exact(z)| of the fluid particles.
+template <class Exact> scalar maxVelocityError(const ParticleSet& particles, Exact exact)
+{
+    scalar error = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            error = std::max(error, std::abs(particles.u[i] - exact(particles.z[i])));
+        }
+    }
+    return error;
+}
+
+/// A number of ispHMudFoam's run summary, e.g. summaryValue(log, "wall time") (s) or
+/// summaryValue(log, "steps"); 0 when absent.
+inline double summaryValue(const std::string& log, const std::string& name)
+{
+    const std::string key =
+        name + std::string(21 - std::min<std::size_t>(21, name.size()), ' ') + "= ";
+    const auto at = log.find(key);
+    return at == std::string::npos ? 0.0 : std::atof(log.c_str() + at + key.size());
+}
+
+/// Largest difference of positions and velocities between two states, matched by id.
+inline std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const ParticleSet& b)
+{
+    std::vector<std::size_t> ofId(a.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        ofId[static_cast<std::size_t>(b.id[i])] = i;
+    }
+    scalar position = 0, velocity = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const std::size_t j = ofId[static_cast<std::size_t>(a.id[i])];
+        position = std::max({position, std::abs(a.x[i] - b.x[j]), std::abs(a.z[i] - b.z[j])});
+        velocity = std::max({velocity, std::abs(a.u[i] - b.u[j]), std::abs(a.w[i] - b.w[j])});
+    }
+    return {position, velocity};
+}
+
+} // namespace ISPH::testing
