@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <utility>
@@ -71,6 +72,33 @@ inline std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const Par
         velocity = std::max({velocity, std::abs(a.u[i] - b.u[j]), std::abs(a.w[i] - b.w[j])});
     }
     return {position, velocity};
+}
+
+/// Runs the case `make()` gives after `stopStep` steps (ispHMudFoam -steps), then continues it
+/// with startFrom latestTime, and expects its state at the time folder `endTime` to equal
+/// `reference` (the uninterrupted run's) to the last bit. `make` returns a
+/// std::unique_ptr<TutorialCase>; `endValue` is endTime as a number.
+template <class MakeCase>
+void expectRestartExact(MakeCase make, const ParticleSet& reference, int stopStep,
+                        const std::string& endTime, scalar endValue)
+{
+    const auto interrupted = make();
+    ASSERT_EQ(interrupted->run("blockParticles"), 0);
+    ASSERT_EQ(interrupted->run("ispHMudFoam", "-case '" + interrupted->path() + "' -steps " +
+                                                  std::to_string(stopStep)),
+              0)
+        << interrupted->log("ispHMudFoam");
+    EXPECT_NE(interrupted->log("ispHMudFoam").find("Stopped after the -steps limit"),
+              std::string::npos);
+    ASSERT_EQ(interrupted->times().size(), 2u);
+    const scalar stoppedAt = interrupted->times()[1].value;
+    ASSERT_LT(stoppedAt, endValue) << "the run ended before step " << stopStep;
+    ASSERT_EQ(interrupted->run("ispHMudFoam"), 0) << interrupted->log("ispHMudFoam");
+    const auto [position, velocity] = stateDifference(reference, readTime(*interrupted, endTime));
+    std::printf("%s stopped after step %d (t = %g s); restart differs by %.2e m, %.2e m/s\n",
+                interrupted->path().c_str(), stopStep, stoppedAt, position, velocity);
+    EXPECT_EQ(position, 0) << "stopped after step " << stopStep;
+    EXPECT_EQ(velocity, 0) << "stopped after step " << stopStep;
 }
 
 } // namespace ISPH::testing

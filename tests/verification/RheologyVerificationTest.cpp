@@ -17,13 +17,7 @@
 #include <string>
 
 using namespace ISPH;
-using ISPH::testing::ChannelProfile;
-using ISPH::testing::fitYieldedChannel;
-using ISPH::testing::readTime;
-using ISPH::testing::runCase;
-using ISPH::testing::stateDifference;
-using ISPH::testing::summaryValue;
-using ISPH::testing::TutorialCase;
+using namespace ISPH::testing;
 
 namespace
 {
@@ -297,23 +291,7 @@ TEST(RheologyVerification, RestartWithRheologyAndImplicitViscosityIsExact)
     const ParticleSet reference = readTime(*uninterrupted, "0.04");
     for (const int stopStep : {21, 33})
     {
-        const auto interrupted = channel();
-        ASSERT_EQ(interrupted->run("blockParticles"), 0);
-        ASSERT_EQ(interrupted->run("ispHMudFoam", "-case '" + interrupted->path() + "' -steps " +
-                                                      std::to_string(stopStep)),
-                  0)
-            << interrupted->log("ispHMudFoam");
-        EXPECT_NE(interrupted->log("ispHMudFoam").find("Stopped after the -steps limit"),
-                  std::string::npos);
-        ASSERT_EQ(interrupted->times().size(), 2u);
-        ASSERT_LT(interrupted->times()[1].value, 0.04);
-        ASSERT_EQ(interrupted->run("ispHMudFoam"), 0) << interrupted->log("ispHMudFoam");
-        const auto [position, velocity] =
-            stateDifference(reference, readTime(*interrupted, "0.04"));
-        std::printf("Bingham channel stopped after step %d: restart differs by %.2e m, %.2e m/s\n",
-                    stopStep, position, velocity);
-        EXPECT_EQ(position, 0) << "stopped after step " << stopStep;
-        EXPECT_EQ(velocity, 0) << "stopped after step " << stopStep;
+        expectRestartExact(channel, reference, stopStep, "0.04", 0.04);
     }
 
     TutorialCase newtonian("verification/hydrostaticTank");

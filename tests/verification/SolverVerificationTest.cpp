@@ -23,7 +23,6 @@ using namespace ISPH;
 using ISPH::testing::maxVelocityError;
 using ISPH::testing::readTime;
 using ISPH::testing::runCase;
-using ISPH::testing::stateDifference;
 using ISPH::testing::summaryValue;
 using ISPH::testing::TutorialCase;
 
@@ -280,21 +279,7 @@ TEST(SolverVerification, RestartFromAnyStepGivesTheUninterruptedResult)
     const ParticleSet reference = readTime(*uninterrupted, "0.2");
     for (const int stopStep : {19, 20, 21, 57})
     {
-        const auto interrupted = taylorGreen();
-        ASSERT_EQ(interrupted->run("blockParticles"), 0);
-        ASSERT_EQ(interrupted->run("ispHMudFoam", "-case '" + interrupted->path() + "' -steps " +
-                                                      std::to_string(stopStep)),
-                  0)
-            << interrupted->log("ispHMudFoam");
-        EXPECT_NE(interrupted->log("ispHMudFoam").find("Stopped after the -steps limit"),
-                  std::string::npos);
-        ASSERT_EQ(interrupted->times().size(), 2u);
-        ASSERT_EQ(interrupted->run("ispHMudFoam"), 0) << interrupted->log("ispHMudFoam");
-        const auto [position, velocity] = stateDifference(reference, readTime(*interrupted, "0.2"));
-        std::printf("stopped after step %d (t = %g s); restart differs by %.2e m, %.2e m/s\n",
-                    stopStep, interrupted->times()[1].value, position, velocity);
-        EXPECT_EQ(position, 0) << "stopped after step " << stopStep;
-        EXPECT_EQ(velocity, 0) << "stopped after step " << stopStep;
+        ISPH::testing::expectRestartExact(taylorGreen, reference, stopStep, "0.2", 0.2);
     }
 }
 
