@@ -21,6 +21,9 @@ struct ParticleFields
     std::vector<scalar> surfaceNormalZ;
     std::vector<scalar> curvature; // eq. 18's curvature factor of free-surface particles
     std::vector<scalar> mu;        // dynamic viscosity (Pa s)
+    // eq. 21's colour, only in a case with two phases and `interfaceTreatment modified`
+    // (empty otherwise: every pair then has k = 1; sph/InterfaceColour.hpp)
+    std::vector<scalar> colour;
 
     void resize(std::size_t n)
     {

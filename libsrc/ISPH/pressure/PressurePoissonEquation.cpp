@@ -2,6 +2,7 @@
 
 #include "ISPH/boundaries/FreeSurfaceMirror.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
+#include "ISPH/sph/InterfaceColour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,13 +17,25 @@ bool isUnknown(const ParticleSet& particles, const ParticleFields& fields, std::
     return particles.kind[i] == ParticleKind::fluid && !fields.freeSurface[i];
 }
 
-/// w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) > 0 (eq. 9).
+/// w_ij = -A_ij (1 + k) / (r_ij (k rho_i + rho_j)) > 0 at distance r of fluid particle j
+/// (or of its mirror image) from i, with eq. 24's interface distance ratio k (eq. 9: k = 1).
+inline scalar laplacianWeight(const ParticleSet& particles, const ParticleFields& fields,
+                              std::size_t i, std::size_t j, scalar r, scalar dWdr)
+{
+    const scalar k = interfaceDistanceRatio(particles, fields, i, j);
+    return -pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) *
+           interfaceInverseDensity(k, particles.rho[i], particles.rho[j]) / r;
+}
+
+/// The same for pair k of the list; a boundary neighbour is no interface (k = 1).
 inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& particles,
                               const ParticleFields& fields, std::size_t i, int k)
 {
-    const int j = list.neighbour[k];
-    return -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
-           (list.r[k] * (particles.rho[i] + particles.rho[j]));
+    const auto j = static_cast<std::size_t>(list.neighbour[k]);
+    return particles.kind[j] == ParticleKind::fluid
+               ? laplacianWeight(particles, fields, i, j, list.r[k], list.dWdr[k])
+               : -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
+                     (list.r[k] * (particles.rho[i] + particles.rho[j]));
 }
 } // namespace
 
@@ -132,8 +145,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
                           [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
                           {
                               const scalar weight =
-                                  -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], dWdr) /
-                                  (d * (particles.rho[i] + particles.rho[j]));
+                                  laplacianWeight(particles, fields, i, j, d, dWdr);
                               diagonal += weight;
                               if (j == static_cast<std::size_t>(i))
                               {
@@ -197,9 +209,9 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
                 continue;
             }
             const scalar volume = 1 / fields.sigma[j];
-            // Eq. 8's viscosity weight; an inviscid pair (mu = 0) takes the plain average.
-            const scalar muSum = fields.mu[i] + fields.mu[j];
-            const scalar share = muSum > 0 ? 2 * fields.mu[j] / muSum : 1.0;
+            // Eq. 8's (26's) viscosity weight of the inter-particle velocity.
+            const scalar share = interfaceVelocityShare(
+                interfaceDistanceRatio(particles, fields, i, j), fields.mu[i], fields.mu[j]);
             const scalar c = volume * list.dWdr[k] / list.r[k]; // grad W = c (dx, dz)
             const scalar du = share * (u[j] - u[i]);
             const scalar dw = share * (w[j] - w[i]);
@@ -328,11 +340,13 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
                                                                             dt, wallGravity, i, k)
                                   : pressure[j];
             const scalar rhoJ = boundary ? rhoI : particles.rho[j];
-            // Eq. 7's inter-particle pressure (on the surface P_i = 0: eq. 16); with smooth wall
-            // pairs the P_i part of a wall pair is taken out here and added back below.
+            const scalar ratio = boundary ? 1.0 : interfaceDistanceRatio(particles, fields, i, j);
+            // Eq. 7's (25's) inter-particle pressure (on the surface P_i = 0: eq. 16); with
+            // smooth wall pairs the P_i part of a wall pair is taken out here and added back
+            // below.
             const bool smooth = boundary && smoothWall;
-            const scalar average =
-                (rhoI * pj + rhoJ * pressure[i]) / (rhoI + rhoJ) - (smooth ? pressure[i] : 0.0);
+            const scalar average = interfacePressure(ratio, rhoI, rhoJ, pressure[i], pj) -
+                                   (smooth ? pressure[i] : 0.0);
             const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) *
                              average / list.r[k];
             gx += c * list.dx[k];
@@ -361,18 +375,18 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
         // Mirror particles beyond the free surface (eqs. 16, 18), pressure -P_j.
         if (options.mirrorParticles)
         {
-            forEachMirror(list, particles, fields, i,
-                          [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)
-                          {
-                              const scalar rhoJ = particles.rho[j];
-                              const scalar average =
-                                  (-rhoI * pressure[j] + rhoJ * pressure[i]) / (rhoI + rhoJ);
-                              const scalar c = curvature *
-                                               pairCoefficient(sigmaI, fields.sigma[j], dWdr) *
-                                               average;
-                              gx += c * ex;
-                              gz += c * ez;
-                          });
+            forEachMirror(
+                list, particles, fields, i,
+                [&](std::size_t j, scalar ex, scalar ez, scalar, scalar, scalar dWdr)
+                {
+                    const scalar average =
+                        interfacePressure(interfaceDistanceRatio(particles, fields, i, j), rhoI,
+                                          particles.rho[j], pressure[i], -pressure[j]);
+                    const scalar c =
+                        curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr) * average;
+                    gx += c * ex;
+                    gz += c * ez;
+                });
         }
         ax[i] -= gx / particles.mass[i];
         az[i] -= gz / particles.mass[i];

@@ -6,6 +6,7 @@
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
+#include "ISPH/sph/InterfaceColour.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 
 #include <algorithm>
@@ -133,6 +134,19 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         schemes_.getWordOrDefault("wallPressureGradient", {"smooth", "lattice"}, "smooth") ==
         "smooth";
     pressureGradient_.wallSpacing = domain_.dp;
+    // Two phases: the interface between them half-way between two particles (Hu & Adams) or
+    // where the colour function puts it (section 3.2). One phase computes no colour.
+    const bool modifiedInterface =
+        schemes_.getWordOrDefault("interfaceTreatment", {"HuAdams", "modified"}, "HuAdams") ==
+        "modified";
+    if (modifiedInterface && phases_.size() > 2)
+    {
+        schemes_.error("interfaceTreatment",
+                       "the modified treatment (colour function) is for two phases; "
+                       "constant/transportProperties lists " +
+                           std::to_string(phases_.size()) + ": use HuAdams");
+    }
+    interfaceColour_ = modifiedInterface && phases_.size() == 2;
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
@@ -175,6 +189,10 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     models_ =
         std::make_unique<ParticleModels>(solution_, discretisation_, domain_, particles_, report_);
     functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
+    if (interfaceColour_)
+    {
+        stages_.interfaceColour = report_.addStage("interface colour");
+    }
     if (functions_->size())
     {
         stages_.functions = report_.addStage("function objects");
@@ -405,6 +423,11 @@ void IsphSolver::step(scalar dt)
         predictor(context);
     }
     updateNeighbours(); // at the intermediate positions r*
+    if (interfaceColour_)
+    {
+        auto timer = report_.time(stages_.interfaceColour);
+        computeInterfaceColour(*neighbours_, particles_, fields_);
+    }
     {
         auto timer = report_.time(stages_.freeSurface);
         surfaceCount_ = 0;
@@ -462,9 +485,13 @@ void IsphSolver::write()
     output_ = particles_; // reuses the arrays of the last write
     extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
-    writeParticles(case_.path(name + "/particles.vtp"), output_, time_,
-                   {{"freeSurface", &surfaceOutput_}, {"numberDensity", &fields_.sigma}},
-                   stepIndex_);
+    std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
+                                    {"numberDensity", &fields_.sigma}};
+    if (!fields_.colour.empty())
+    {
+        arrays.push_back({"colour", &fields_.colour});
+    }
+    writeParticles(case_.path(name + "/particles.vtp"), output_, time_, arrays, stepIndex_);
     writeCollection(case_.root());
     functions_->write();
     log_ << "Wrote time " << name << std::endl;

@@ -60,7 +60,7 @@ private:
     struct Stages
     {
         StageId neighbours, density, predictor, freeSurface, ppeAssembly, ppeSolve, corrector;
-        StageId functions = -1, output = -1; // after the models' stages
+        StageId interfaceColour = -1, functions = -1, output = -1; // after the models' stages
     };
 
     scalar nextDeltaT() const;
@@ -93,6 +93,7 @@ private:
     std::unique_ptr<ParticleModels> models_;
     std::unique_ptr<FunctionObjectList> functions_;
     bool viscous_ = false;
+    bool interfaceColour_ = false; // two phases, `interfaceTreatment modified`
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;

@@ -26,6 +26,7 @@
 #include "ISPH/solver/TimeStepControl.hpp"
 #include "ISPH/sph/Discretisation.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
+#include "ISPH/sph/InterfaceColour.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 
 #include <gtest/gtest.h>
@@ -644,4 +645,106 @@ TEST(OperatorTimeStep, FixedStepWithoutAdjustTimeStep)
     EXPECT_FALSE(control.adjustable());
     EXPECT_EQ(control.deltaT(5, 1e-2, 9.81, dp), 3e-4);
     EXPECT_EQ(control.deltaT(0, 0, 0, dp), 3e-4);
+}
+
+namespace
+{
+const char* const waterMudTransport =
+    "phases (water mud); water { rho 1000; nu 1e-6; } mud { rho 1240; nu 1e-3; }";
+/// Mud below z = 0.12, water above: the interface lies half-way between the rows at 0.115
+/// and 0.125.
+const char* const waterOverMud =
+    "dp 0.01; fluid { mud { type box; min (0 0); max (0.24 0.12); phase mud; } "
+    "water { type box; min (0 0.12); max (0.24 0.24); phase water; } }";
+constexpr scalar interfaceZ = 0.12;
+} // namespace
+
+// Eq. 21's colour on the lattice: the two rows next to the interface lie at the same distance
+// from it, so their colours lie symmetrically about 1/2 (to rounding, 1e-12) and the distance
+// ratio of eq. 22 (as derived in InterfaceColour.hpp) is 1 across, Hu & Adams' half-way
+// interface; a pair one row further (d_i / d_j = 1/3 on the lattice) gets a ratio below 1, and
+// k_ji = 1 / k_ij for every pair across, so the Poisson weights of eq. 24 stay symmetric.
+TEST(OperatorInterface, ColourPutsTheInterfaceHalfWayOnTheLattice)
+{
+    LatticePatch patch(waterOverMud, waterMudTransport);
+    computeInterfaceColour(patch.list, patch.particles, patch.fields);
+    const ParticleSet& particles = patch.particles;
+    std::size_t across = 0, further = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.x[i] < 0.06 || particles.x[i] > 0.18)
+        {
+            continue; // the patch's side edges cut the colour's support
+        }
+        for (int k = patch.list.start[i]; k < patch.list.start[i + 1]; ++k)
+        {
+            const auto j = static_cast<std::size_t>(patch.list.neighbour[k]);
+            if (particles.phase[i] == particles.phase[j])
+            {
+                continue;
+            }
+            const scalar ratio = interfaceDistanceRatio(particles, patch.fields, i, j);
+            EXPECT_NEAR(ratio * interfaceDistanceRatio(particles, patch.fields, j, i), 1.0, 1e-12);
+            const scalar di = std::abs(particles.z[i] - interfaceZ);
+            const scalar dj = std::abs(particles.z[j] - interfaceZ);
+            if (std::abs(di - dj) < 1e-9)
+            {
+                EXPECT_NEAR(ratio, 1.0, 1e-12);
+                ++across;
+            }
+            else if (di < dj)
+            {
+                EXPECT_GT(ratio, 0.0);
+                EXPECT_LT(ratio, 1.0);
+                ++further;
+            }
+        }
+    }
+    EXPECT_GT(across, 0u);
+    EXPECT_GT(further, 0u);
+}
+
+// The layered hydrostatic pressure, p = rho_w g (H - z) above the interface and rho_w g (H -
+// z_I) + rho_m g (z_I - z) below it (H = 0.24 m), balances gravity: -(grad P)/rho_i = g at
+// the interior particles of both phases. Away from the interface both treatments are exact
+// (the rows more than a support away, to 1e-11); on the rows next to it the pairs that span
+// the interface unevenly leave an error: Hu & Adams 0.56% of g, the modified treatment 3.1%
+// (measured; tolerances 1% and 5%). The colour ratio puts the interface pressure of eq. 25
+// at the pair's average, where eq. 6 wants the pressure half-way along the pair.
+TEST(OperatorInterface, LayeredHydrostaticPressureBalancesGravity)
+{
+    const scalar g = 9.81, top = 0.24, rhoW = 1000, rhoM = 1240;
+    for (const bool modified : {false, true})
+    {
+        LatticePatch patch(waterOverMud, waterMudTransport);
+        if (modified)
+        {
+            computeInterfaceColour(patch.list, patch.particles, patch.fields);
+        }
+        const std::size_t n = patch.particles.size();
+        const std::vector<scalar> pressure = patch.sample(
+            [&](scalar, scalar z)
+            {
+                return z > interfaceZ ? rhoW * g * (top - z)
+                                      : rhoW * g * (top - interfaceZ) + rhoM * g * (interfaceZ - z);
+            });
+        const std::vector<scalar> zero(n, 0.0);
+        std::vector<scalar> ax(n, 0.0), az(n, 0.0);
+        addPressureAcceleration(patch.list, patch.particles, patch.fields, {}, pressure, zero, zero,
+                                1e-3, vector{}, ax, az);
+        WorstError away, interfaceRows;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (patch.interior(i))
+            {
+                const bool nearInterface =
+                    std::abs(patch.particles.z[i] - interfaceZ) < patch.support();
+                (nearInterface ? interfaceRows : away).add(vector{ax[i], az[i]}, vector{0, g});
+            }
+        }
+        EXPECT_GT(away.count(), 0u);
+        EXPECT_GT(interfaceRows.count(), 0u);
+        EXPECT_LT(away.relative(), 1e-11);
+        EXPECT_LT(interfaceRows.relative(), modified ? 5e-2 : 1e-2);
+    }
 }
