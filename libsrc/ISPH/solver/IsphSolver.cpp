@@ -6,6 +6,7 @@
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
+#include "ISPH/sph/InterfaceColour.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 
 #include <algorithm>
@@ -153,6 +154,19 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         schemes_.getWordOrDefault("wallPressureGradient", {"smooth", "lattice"}, "smooth") ==
         "smooth";
     pressureGradient_.wallSpacing = domain_.dp;
+    // Two phases: the interface between them half-way between two particles (Hu & Adams) or
+    // where the colour function puts it (section 3.2). One phase computes no colour.
+    const bool modifiedInterface =
+        schemes_.getWordOrDefault("interfaceTreatment", {"HuAdams", "modified"}, "HuAdams") ==
+        "modified";
+    if (modifiedInterface && phases_.size() > 2)
+    {
+        schemes_.error("interfaceTreatment",
+                       "the modified treatment (colour function) is for two phases; "
+                       "constant/transportProperties lists " +
+                           std::to_string(phases_.size()) + ": use HuAdams");
+    }
+    interfaceColour_ = modifiedInterface && phases_.size() == 2;
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
@@ -233,6 +247,10 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         models_->add(std::move(rheology));
     }
     functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
+    if (interfaceColour_)
+    {
+        stages_.interfaceColour = report_.addStage("interface colour");
+    }
     if (functions_->size())
     {
         stages_.functions = report_.addStage("function objects");
@@ -531,6 +549,11 @@ void IsphSolver::step(scalar dt)
     models_->moveBoundaries(context);
     predictor(context);
     updateNeighbours(); // at the intermediate positions r*
+    if (interfaceColour_)
+    {
+        auto timer = report_.time(stages_.interfaceColour);
+        computeInterfaceColour(*neighbours_, particles_, fields_);
+    }
     {
         auto timer = report_.time(stages_.freeSurface);
         surfaceCount_ = 0;
@@ -601,6 +624,10 @@ void IsphSolver::write()
         // The apparent viscosity and the shear rate of the last step's update.
         arrays.push_back({"mu", &fields_.mu});
         arrays.push_back({"strainRate", &rheology_->strainRate()});
+    }
+    if (!fields_.colour.empty())
+    {
+        arrays.push_back({"colour", &fields_.colour});
     }
     writeParticles(case_.path(name + "/particles.vtp"), output_, time_, arrays, stepIndex_);
     writeCollection(case_.root());

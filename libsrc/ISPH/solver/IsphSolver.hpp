@@ -64,6 +64,7 @@ private:
     {
         StageId neighbours, density, predictor, freeSurface, ppeAssembly, ppeSolve, corrector;
         StageId viscousSolve = -1;           // with implicit viscosity only
+        StageId interfaceColour = -1;        // two phases, `interfaceTreatment modified`
         StageId functions = -1, output = -1; // after the models' stages
     };
 
@@ -104,6 +105,7 @@ private:
     std::unique_ptr<ImplicitViscosity> viscousStep_; // null unless viscosity implicit
     const Rheology* rheology_ = nullptr;             // null when every phase is Newtonian
     int failedViscousSolves_ = 0;
+    bool interfaceColour_ = false; // two phases, `interfaceTreatment modified`
     scalar nuMax_ = 0;
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;
