@@ -356,8 +356,8 @@ void IsphSolver::predictor(StepContext& step)
         }
         if (viscous_ && !viscousStep_)
         {
-            addViscousAcceleration(*neighbours_, particles_, fields_.sigma, fields_.mu,
-                                   viscousTerm_, scratch_.ax, scratch_.az);
+            addViscousAcceleration(*neighbours_, particles_, fields_, viscousTerm_, scratch_.ax,
+                                   scratch_.az);
         }
         models_->addAcceleration(step, scratch_.ax, scratch_.az);
 #pragma omp parallel for schedule(static)
@@ -389,8 +389,8 @@ void IsphSolver::predictor(StepContext& step)
                 particles_.w[i] += dt * scratch_.pressureAz[i];
             }
         }
-        const auto result = viscousStep_->solve(*neighbours_, particles_, fields_.sigma, fields_.mu,
-                                                viscousTerm_, dt);
+        const auto result =
+            viscousStep_->solve(*neighbours_, particles_, fields_, viscousTerm_, dt);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i)
         {

@@ -12,8 +12,7 @@ ImplicitViscosity::ImplicitViscosity(const Dictionary& solverDict)
 }
 
 void ImplicitViscosity::assemble(const NeighbourList& list, const ParticleSet& particles,
-                                 const std::vector<scalar>& sigma, const std::vector<scalar>& mu,
-                                 const ViscousTerm& term, scalar dt)
+                                 const ParticleFields& fields, const ViscousTerm& term, scalar dt)
 {
     const std::size_t n = particles.size();
     rowOf_.resize(n);
@@ -60,7 +59,7 @@ void ImplicitViscosity::assemble(const NeighbourList& list, const ParticleSet& p
         scalar diagonal = mass;
         scalar bu = mass * particles.u[i];
         scalar bw = mass * particles.w[i];
-        term.forEachPair(list, particles, sigma, mu, i,
+        term.forEachPair(list, particles, fields, i,
                          [&](int j, scalar c, scalar beta)
                          {
                              const scalar a = -dt * c * beta; // a_ij beta_ij >= 0
@@ -89,13 +88,13 @@ void ImplicitViscosity::assemble(const NeighbourList& list, const ParticleSet& p
 
 LinearSolver::SolveResult ImplicitViscosity::solve(const NeighbourList& list,
                                                    ParticleSet& particles,
-                                                   const std::vector<scalar>& sigma,
-                                                   const std::vector<scalar>& mu,
+                                                   const ParticleFields& fields,
                                                    const ViscousTerm& term, scalar dt)
 {
-    assemble(list, particles, sigma, mu, term, dt);
+    assemble(list, particles, fields, term, dt);
     const int rows = static_cast<int>(particleOf_.size());
-    const bool symmetric = term.interfaceRatio == nullptr;
+    // mu_ij = mu_ji (k_ji = 1/k_ij up to rounding): symmetric.
+    const bool symmetric = true;
     LinearSolver::SolveResult worst{0, 0, true};
     for (auto [velocity, rhs] : {std::pair{&particles.u, &rhsU_}, std::pair{&particles.w, &rhsW_}})
     {

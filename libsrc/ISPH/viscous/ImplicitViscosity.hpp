@@ -12,7 +12,8 @@
 // right-hand side). With a_ij = -dt c_ij >= 0 the system is
 //   (m_i + sum_j a_ij beta_ij) u*_i - sum_{j fluid} a_ij u*_j = m_i u~_i + sum_b a_ib beta_ib u_b ,
 // one matrix for both components, on the pattern of the pressure Poisson equation (the fluid
-// neighbours). It is diagonally dominant, and symmetric when mu_ij is (k = 1), so CG applies.
+// neighbours). It is diagonally dominant and symmetric (mu_ij = mu_ji, also with the distance
+// ratio, k_ji = 1/k_ij), so CG applies.
 // The viscosity is the one of the start of the step (rheology/Rheology.hpp): the
 // non-linearity is lagged by one step (Picard). The solver is `solvers { U { ... } }` of
 // system/isphSolution (LinearSolver.hpp); its tolerance is relative to |m u~|.
@@ -37,8 +38,8 @@ public:
     /// particles are left alone. Returns the result of the harder of the two solves (more
     /// iterations); a solve that does not converge is reported there, not thrown.
     LinearSolver::SolveResult solve(const NeighbourList& list, ParticleSet& particles,
-                                    const std::vector<scalar>& sigma, const std::vector<scalar>& mu,
-                                    const ViscousTerm& term, scalar dt);
+                                    const ParticleFields& fields, const ViscousTerm& term,
+                                    scalar dt);
 
     const LinearSolver& solver() const { return *solver_; }
     /// The assembled system of the last solve, for tests: matrix, particle -> row (-1 if none).
@@ -47,8 +48,7 @@ public:
 
 private:
     void assemble(const NeighbourList& list, const ParticleSet& particles,
-                  const std::vector<scalar>& sigma, const std::vector<scalar>& mu,
-                  const ViscousTerm& term, scalar dt);
+                  const ParticleFields& fields, const ViscousTerm& term, scalar dt);
 
     std::unique_ptr<LinearSolver> solver_;
     LinearSolver::SparseMatrix matrix_;

@@ -17,9 +17,8 @@ ViscousTerm ViscousTerm::read(const Dictionary& schemes, scalar dp)
 }
 
 void addViscousAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                            const std::vector<scalar>& sigma, const std::vector<scalar>& mu,
-                            const ViscousTerm& term, std::vector<scalar>& ax,
-                            std::vector<scalar>& az)
+                            const ParticleFields& fields, const ViscousTerm& term,
+                            std::vector<scalar>& ax, std::vector<scalar>& az)
 {
     const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)
@@ -31,7 +30,7 @@ void addViscousAcceleration(const NeighbourList& list, const ParticleSet& partic
         }
         scalar sumX = 0;
         scalar sumZ = 0;
-        term.forEachPair(list, particles, sigma, mu, i,
+        term.forEachPair(list, particles, fields, i,
                          [&](int j, scalar c, scalar beta)
                          {
                              sumX += c * (beta * (particles.u[i] - particles.u[j]));

@@ -14,8 +14,9 @@
 // after eq. 40 (fields.mu holds both).
 //
 // The pair viscosity mu_ij (isphSchemes `viscosityAverage`), with the interface coefficient
-// k of eq. 33 (k/(1 + k) is the weight of particle i; k = 1 within a phase and until the
-// interface treatment supplies a per-particle k):
+// k of eq. 33, the distance ratio k_ij = d_i / d_j of sph/InterfaceColour.hpp (k/(1 + k) is
+// the part of the gap on i's side; k = 1 within a phase, and for every pair unless
+// ViscousTerm::distanceRatio is set):
 //   harmonic (default):  mu_ij = (1 + k) mu_i mu_j / (mu_i + k mu_j), 2 mu_i mu_j/(mu_i + mu_j)
 //                        at k = 1. The conductances of the two parts of the gap in series:
 //                        the shear flux mu_ij (u_i - u_j)/r_ij through an interface between i
@@ -29,9 +30,11 @@
 //
 // Walls are no-slip at their surface (NoSlipWall.hpp); a wall pair takes mu_i.
 
+#include "ISPH/fields/ParticleFields.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"
 #include "ISPH/particles/ParticleSet.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
+#include "ISPH/sph/InterfaceColour.hpp"
 #include "ISPH/viscous/NoSlipWall.hpp"
 
 #include <algorithm>
@@ -51,9 +54,9 @@ struct ViscousTerm
         arithmetic
     };
     Average average = Average::harmonic;
-    /// k_i of eq. 33 per particle, used for pairs of particles of different phases; null:
-    /// k = 1 everywhere.
-    const std::vector<scalar>* interfaceRatio = nullptr;
+    /// Pairs of different phases take k = k_ij of the colour (fields.colour; k_ji = 1/k_ij,
+    /// so mu_ij stays symmetric); false: k = 1 everywhere (Hu & Adams).
+    bool distanceRatio = false;
     scalar dp = 0; // particle spacing (the nearest distance of the wall image)
 
     /// Reads `viscosityAverage` (harmonic | arithmetic, default harmonic) of
@@ -73,12 +76,13 @@ struct ViscousTerm
     /// Calls visit(j, c, beta) for every neighbour j of fluid particle i, with the pair's
     /// coefficient c = mu_ij A_ij / r_ij (<= 0) and its velocity factor beta (1 for a fluid
     /// neighbour, the no-slip factor for a boundary one): the viscous force on i is
-    /// sum_j c beta (u_i - u_j).
+    /// sum_j c beta (u_i - u_j). Reads fields.sigma, fields.mu (and fields.colour).
     template <class Visit>
     void forEachPair(const NeighbourList& list, const ParticleSet& particles,
-                     const std::vector<scalar>& sigma, const std::vector<scalar>& mu, long i,
-                     Visit visit) const
+                     const ParticleFields& fields, long i, Visit visit) const
     {
+        const std::vector<scalar>& sigma = fields.sigma;
+        const std::vector<scalar>& mu = fields.mu;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
             const int j = list.neighbour[k];
@@ -91,9 +95,8 @@ struct ViscousTerm
             }
             else
             {
-                const scalar ratio = interfaceRatio && particles.phase[i] != particles.phase[j]
-                                         ? (*interfaceRatio)[i]
-                                         : 1.0;
+                const scalar ratio =
+                    distanceRatio ? interfaceDistanceRatio(particles, fields, i, j) : 1.0;
                 muij = pairViscosity(mu[i], mu[j], ratio);
             }
             visit(j, muij * pairCoefficient(sigma[i], sigma[j], list.dWdr[k]) / rij, beta);
@@ -103,8 +106,7 @@ struct ViscousTerm
 
 /// Adds the viscous acceleration of every fluid particle to (ax, az).
 void addViscousAcceleration(const NeighbourList& list, const ParticleSet& particles,
-                            const std::vector<scalar>& sigma, const std::vector<scalar>& mu,
-                            const ViscousTerm& term, std::vector<scalar>& ax,
-                            std::vector<scalar>& az);
+                            const ParticleFields& fields, const ViscousTerm& term,
+                            std::vector<scalar>& ax, std::vector<scalar>& az);
 
 } // namespace ISPH

@@ -159,8 +159,7 @@ void viscousAcceleration(LatticePatch& patch, Velocity u, std::vector<scalar>& a
     az.assign(patch.particles.size(), 0.0);
     ViscousTerm term;
     term.dp = dp;
-    addViscousAcceleration(patch.list, patch.particles, patch.fields.sigma, patch.fields.mu, term,
-                           ax, az);
+    addViscousAcceleration(patch.list, patch.particles, patch.fields, term, ax, az);
 }
 
 /// Water in a channel periodic in x (20 dp long, 10 dp deep) on a no-slip floor at z = 0: a

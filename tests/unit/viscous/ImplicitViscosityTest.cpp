@@ -1,7 +1,7 @@
 // The implicit (backward Euler) viscous step against the explicit viscous operator it
 // inverts: u* - dt a_visc(u*) = u~ at every fluid particle, with a moving no-slip floor, two
-// phases of viscosity ratio 100, both pair averages and an interface coefficient k != 1; and
-// the pair viscosity of eq. 33.
+// phases of viscosity ratio 100, both pair averages and the interface coefficient k_ij of the
+// colour (k != 1); and the pair viscosity of eq. 33.
 
 #include "../sph/LatticePatch.hpp"
 
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -57,12 +58,10 @@ struct ShearedLayers
         ParticleSet& particles = patch.particles;
         const std::vector<scalar> u0 = particles.u, w0 = particles.w;
         ImplicitViscosity step(Dictionary::readString(solver, "solvers/U"));
-        const auto result =
-            step.solve(patch.list, particles, patch.fields.sigma, patch.fields.mu, term, dt);
+        const auto result = step.solve(patch.list, particles, patch.fields, term, dt);
         EXPECT_TRUE(result.converged);
         std::vector<scalar> ax(particles.size(), 0.0), az(particles.size(), 0.0);
-        addViscousAcceleration(patch.list, particles, patch.fields.sigma, patch.fields.mu, term, ax,
-                               az);
+        addViscousAcceleration(patch.list, particles, patch.fields, term, ax, az);
         scalar worst = 0, scale = 0, change = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
@@ -86,7 +85,9 @@ struct ShearedLayers
 // dt = 0.1 s: dt nu / dp^2 = 100 in the water, 1e4 in the upper phase (the explicit limit is
 // 1e-3 and 1e-5 s). The implicit solution satisfies the backward-Euler equation of the
 // explicit operator to the solver tolerance (1e-12 asked, 1e-9 checked), for the harmonic
-// pair viscosity with k = 1 (symmetric: CG) and the arithmetic one with k = 2 (BiCGSTAB).
+// pair viscosity with k = 1 (CG) and the arithmetic one with the distance ratio k_ij = d_i/d_j
+// of a colour that falls linearly through 1/2 at the interface z = 0.1 m (BiCGSTAB; the
+// interface pairs' k from 1/5 to 5).
 TEST(ImplicitViscosity, SolvesTheBackwardEulerStepOfTheExplicitOperator)
 {
     {
@@ -101,8 +102,27 @@ TEST(ImplicitViscosity, SolvesTheBackwardEulerStepOfTheExplicitOperator)
         ViscousTerm term;
         term.dp = dp;
         term.average = ViscousTerm::Average::arithmetic;
-        const std::vector<scalar> k(layers.patch.particles.size(), 2.0);
-        term.interfaceRatio = &k;
+        term.distanceRatio = true;
+        std::vector<scalar>& colour = layers.patch.fields.colour;
+        colour.assign(layers.patch.particles.size(), 0.0);
+        for (std::size_t i = 0; i < colour.size(); ++i)
+        {
+            colour[i] = std::clamp(0.5 - (layers.patch.particles.z[i] - 0.1) / 0.06, 0.0, 1.0);
+        }
+        const NeighbourList& list = layers.patch.list;
+        int unequal = 0; // interface pairs with k far from 1
+        for (std::size_t i = 0; i < colour.size(); ++i)
+        {
+            for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+            {
+                const auto j = static_cast<std::size_t>(list.neighbour[k]);
+                const bool fluid = layers.patch.particles.kind[j] == ParticleKind::fluid;
+                unequal += fluid && std::abs(interfaceDistanceRatio(layers.patch.particles,
+                                                                    layers.patch.fields, i, j) -
+                                             1) > 0.5;
+            }
+        }
+        EXPECT_GT(unequal, 0);
         EXPECT_LT(
             layers.residual(term, "solver BiCGSTAB; preconditioner Jacobi; tolerance 1e-12;", 0.1),
             1e-9);
