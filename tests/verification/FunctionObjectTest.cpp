@@ -4,6 +4,8 @@
 
 #include "TutorialCase.hpp"
 
+#include "ISPH/io/ParticleIO.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,15 +81,15 @@ TEST(FunctionObjects, PhaseTotalsRecordsAndRestartsInANewStartTimeFolder)
     }
 }
 
-// Still water over mud (paper section 6.2, Table 1), Hu & Adams' interface treatment, 2 s
-// (2000 steps) at dp = 0.01 m. The aim is half of the paper's "after modification"
-// errors: free surface 1.65e-4 m, interface 2e-5 m, densities 0.35% (water) and 0.065% (mud),
-// each checked at every line of stillStateErrors.dat. Measured at 1.9 s: 5.4e-5 m, 6.1e-6 m,
-// 0.035% and 0.020%. The bed pressure is 2.2% low (the paper's 0.01%): the Dirichlet row P = 0
-// lies dp/2 below the free surface, so the water column is dp/2 short (rho_w g dp / 2 = 49 Pa
-// of 2137 Pa); checked at 2.3%. With `interfaceTreatment modified` the interface error is
+// Still water over Bingham mud (paper section 6.2, Table 1), Hu & Adams' interface treatment,
+// implicit viscosity, 2 s (2000 steps) at dp = 0.01 m. The aim is half of the paper's
+// "after modification" errors: free surface 1.65e-4 m, interface 2e-5 m, densities 0.35% (water)
+// and 0.065% (mud), each checked at every line of stillStateErrors.dat. Measured at 1.9 s: 5.4e-5
+// m, 6.1e-6 m, 0.035% and 0.020%. The bed pressure is 2.2% low (the paper's 0.01%): the Dirichlet
+// row P = 0 lies dp/2 below the free surface, so the water column is dp/2 short (rho_w g dp / 2 =
+// 49 Pa of 2137 Pa); checked at 2.3%. With `interfaceTreatment modified` the interface error is
 // 2.5e-5 m at 4 s, four times Hu & Adams' (README "Water over mud").
-TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrors)
+TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrorsAndLayeredHydrostatic)
 {
     TutorialCase tutorial("waveMud/stillWaterMud");
     tutorial.set("system/controlDict", "endTime", "2");
@@ -105,4 +107,32 @@ TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrors)
         EXPECT_LT(row[5], 0.065) << "mud density at t = " << row[0];
         EXPECT_LT(std::abs(row[6]), 2.3) << "bed pressure at t = " << row[0];
     }
+    // Two-fluid hydrostatics at t = 2 s: the least-squares slope dp/dz of each layer's
+    // interior (more than 3 dp from the walls, the interface and the surface) is -rho g of
+    // that layer, so it changes at the interface by the density ratio 1.24.
+    const ISPH::ParticleSet particles = ISPH::readParticles(tutorial.path("2/particles.vtp"));
+    const double dp = 0.01, g = 9.81;
+    auto slope = [&](double zLow, double zHigh)
+    {
+        double n = 0, sz = 0, sp = 0, szz = 0, szp = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            const double x = particles.x[i], z = particles.z[i];
+            if (particles.kind[i] == ISPH::ParticleKind::fluid && x > 3 * dp && x < 1 - 3 * dp &&
+                z > zLow && z < zHigh)
+            {
+                n += 1;
+                sz += z;
+                sp += particles.p[i];
+                szz += z * z;
+                szp += z * particles.p[i];
+            }
+        }
+        return (n * szp - sz * sp) / (n * szz - sz * sz);
+    };
+    const double water = slope(0.1 + 3 * dp, 0.2 - 3 * dp);
+    const double mud = slope(3 * dp, 0.1 - 3 * dp);
+    EXPECT_NEAR(water / (-1000 * g), 1.0, 5e-3); // measured 1.00004
+    EXPECT_NEAR(mud / (-1240 * g), 1.0, 5e-3);   // measured 0.9987
+    EXPECT_NEAR(mud / water, 1.24, 1.24 * 5e-3); // measured 1.2384
 }

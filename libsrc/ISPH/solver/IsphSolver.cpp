@@ -552,7 +552,7 @@ void IsphSolver::step(scalar dt)
     if (interfaceColour_)
     {
         auto timer = report_.time(stages_.interfaceColour);
-        computeInterfaceColour(*neighbours_, particles_, fields_);
+        computeInterfaceColour(*neighbours_, particles_, fields_.colour);
     }
     {
         auto timer = report_.time(stages_.freeSurface);

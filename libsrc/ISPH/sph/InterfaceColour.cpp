@@ -4,17 +4,17 @@ namespace ISPH
 {
 
 void computeInterfaceColour(const NeighbourList& list, const ParticleSet& particles,
-                            ParticleFields& fields)
+                            std::vector<scalar>& colour)
 {
     const auto n = static_cast<long>(particles.size());
-    fields.colour.resize(particles.size());
+    colour.resize(particles.size());
     const scalar selfWeight = list.kernel().W0();
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
         if (particles.kind[i] != ParticleKind::fluid)
         {
-            fields.colour[i] = 0;
+            colour[i] = 0;
             continue;
         }
         scalar inA = particles.phase[i] == 0 ? selfWeight : 0.0;
@@ -28,7 +28,7 @@ void computeInterfaceColour(const NeighbourList& list, const ParticleSet& partic
                 all += list.W[k];
             }
         }
-        fields.colour[i] = inA / all;
+        colour[i] = inA / all;
     }
 }
 

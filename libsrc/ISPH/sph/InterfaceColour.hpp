@@ -33,9 +33,10 @@
 namespace ISPH
 {
 
-/// Fills fields.colour with eq. 21's colour of every fluid particle (phase 0 is fluid A).
+/// Fills `colour` with eq. 21's colour of every fluid particle (phase 0 is fluid A; 0 for
+/// boundary particles).
 void computeInterfaceColour(const NeighbourList& list, const ParticleSet& particles,
-                            ParticleFields& fields);
+                            std::vector<scalar>& colour);
 
 /// k_ij of fluid particles i and j: 1 for a pair of one phase or without a colour (a
 /// single-phase case, or `interfaceTreatment HuAdams`), else the distance ratio above.

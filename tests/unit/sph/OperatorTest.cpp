@@ -547,7 +547,7 @@ constexpr scalar interfaceZ = 0.12;
 TEST(OperatorInterface, ColourPutsTheInterfaceHalfWayOnTheLattice)
 {
     LatticePatch patch(waterOverMud, waterMudTransport);
-    computeInterfaceColour(patch.list, patch.particles, patch.fields);
+    computeInterfaceColour(patch.list, patch.particles, patch.fields.colour);
     const ParticleSet& particles = patch.particles;
     std::size_t across = 0, further = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -599,7 +599,7 @@ TEST(OperatorInterface, LayeredHydrostaticPressureBalancesGravity)
         LatticePatch patch(waterOverMud, waterMudTransport);
         if (modified)
         {
-            computeInterfaceColour(patch.list, patch.particles, patch.fields);
+            computeInterfaceColour(patch.list, patch.particles, patch.fields.colour);
         }
         const std::size_t n = patch.particles.size();
         const std::vector<scalar> pressure = patch.sample(
