@@ -58,6 +58,32 @@ TEST(StartState, ParticleOutsideTheDomainIsNamed)
     EXPECT_NE(log.find("lies outside the domain of constant/domain"), std::string::npos) << log;
 }
 
+TEST(StartState, TwoParticlesAtOnePositionAreNamed)
+{
+    const std::string log = runEdited(
+        [](ParticleSet& particles)
+        {
+            particles.x[5] = particles.x[4];
+            particles.z[5] = particles.z[4];
+        });
+    EXPECT_NE(log.find("0/particles.vtp: particles 4 and 5 lie at the same position"),
+              std::string::npos)
+        << log;
+}
+
+TEST(StartState, NoFluidParticlesIsNamed)
+{
+    const std::string log = runEdited(
+        [](ParticleSet& particles)
+        {
+            for (auto& kind : particles.kind)
+            {
+                kind = kind == ParticleKind::fluid ? ParticleKind::dummy : kind;
+            }
+        });
+    EXPECT_NE(log.find("0/particles.vtp holds no fluid particles"), std::string::npos) << log;
+}
+
 // What a SIGKILL during a write leaves (a stale temporary of an atomic write, a time folder
 // without particles.vtp, a particles.pvd that misses the newest folder) is tidied when the
 // solver starts: the temporary removed, the folder reported and skipped, particles.pvd

@@ -205,9 +205,19 @@ std::vector<Token> Tokenizer::tokenize(const std::string& text, const std::strin
                     i += 2;
                     continue;
                 }
+                // A string stays on its line and holds printable text only: a NUL would cut it
+                // (and the messages that quote it), a newline would spread an error over lines.
                 if (s == '\n')
                 {
-                    ++line;
+                    fail(token.line, "a string must end on the line it starts: '\"' opened at "
+                                     "line " +
+                                         std::to_string(token.line) + " is not closed there");
+                }
+                if (isControl(s) || s == '\t' || s == '\r')
+                {
+                    fail(token.line, "control character (code " +
+                                         std::to_string(static_cast<unsigned char>(s)) +
+                                         ") inside a string");
                 }
                 token.text += s;
                 ++i;

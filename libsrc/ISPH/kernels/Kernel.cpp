@@ -22,9 +22,10 @@ std::unique_ptr<Kernel> Kernel::New(const Dictionary& dict, scalar dp)
                    "unknown kernel '" + type + "'; valid kernels are: " + KernelRegistry::names());
     }
     const scalar hOverDp = dict.getOrDefault<scalar>("hOverDp", 1.3);
-    if (!(hOverDp > 0))
+    if (!(hOverDp > 0 && hOverDp <= 5))
     {
-        dict.error("hOverDp", "must be > 0, got " + formatScalar(hOverDp));
+        // Above 5 the support spans 10 dp or more: over 300 neighbours per particle.
+        dict.error("hOverDp", "must lie in (0, 5], got " + formatScalar(hOverDp));
     }
     if (!(dp > 0))
     {

@@ -72,6 +72,7 @@ BlockParticles::BlockParticles(const Dictionary& dict, const Phases& phases, vec
     priority_ = dict.getWordOrDefault("overlap", {"error", "priority"}, "error") == "priority";
     readFluid(dict.subDict("fluid"));
     readWalls(dict.subDictOrEmpty("walls"));
+    refuseHugeCases(dict);
     if (dict.isDict("domain"))
     {
         domain_ = Domain::readBounds(dict.subDict("domain"), dp_);
@@ -210,6 +211,33 @@ void BlockParticles::readWalls(const Dictionary& walls)
         {
             addSide("right", {hi.x, lo.z}, hi, {-1, 0}, false, false);
         }
+    }
+}
+
+void BlockParticles::refuseHugeCases(const Dictionary& dict) const
+{
+    // Count before allocating: the regions' bounding boxes and the walls' rows, in cells of
+    // dp^2. A spacing far too small must give this message, not hours of filling or an
+    // exhausted memory.
+    scalar estimate = 0;
+    for (const Region& region : regions_)
+    {
+        estimate += (region.max.x - region.min.x) * (region.max.z - region.min.z) / (dp_ * dp_);
+    }
+    for (const Wall& wall : walls_)
+    {
+        estimate += (mag(wall.end - wall.start) / dp_ + 1) * (1 + wall.dummyRows);
+    }
+    constexpr scalar limit = 1e8;              // particles
+    constexpr scalar bytesPerParticle = 2.2e3; // the solver's measured footprint
+    if (!(estimate <= limit))
+    {
+        std::ostringstream message;
+        message.precision(2);
+        message << "dp = " << dp_ << " m would create about " << estimate << " particles, about "
+                << estimate * bytesPerParticle / 1e9 << " GB in the solver; the limit is " << limit
+                << " particles";
+        dict.error("dp", message.str());
     }
 }
 

@@ -62,6 +62,9 @@ private:
 
     void readFluid(const Dictionary& dict);
     void readWalls(const Dictionary& dict);
+    /// Refuses (error at `dp`) a case whose particle count, estimated before anything is
+    /// allocated, exceeds 1e8.
+    void refuseHugeCases(const Dictionary& dict) const;
     void fillRegions(ParticleSet& particles, std::vector<int>& regionOf) const;
     void buildWalls(ParticleSet& particles) const;
     void removeWallOverlaps(ParticleSet& particles, const std::vector<int>& regionOf) const;

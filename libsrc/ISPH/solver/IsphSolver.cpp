@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <unordered_map>
 
 namespace ISPH
 {
@@ -96,6 +97,28 @@ bool readImplicitViscosity(const Dictionary& schemes)
 void checkStartState(const ParticleSet& particles, const Domain& domain, const Phases& phases,
                      const std::string& file)
 {
+    if (particles.count(ParticleKind::fluid) == 0)
+    {
+        throw FatalError(file + " holds no fluid particles (" + std::to_string(particles.size()) +
+                         " particles in all)");
+    }
+    // Two particles at one position (to 1e-6 dp) give r_ij = 0 in every kernel sum.
+    std::unordered_map<std::uint64_t, std::size_t> at;
+    const scalar cell = 1e-6 * domain.dp;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const auto key = (static_cast<std::uint64_t>(std::llround(particles.x[i] / cell)) << 32) ^
+                         static_cast<std::uint64_t>(std::llround(particles.z[i] / cell));
+        const auto [earlier, inserted] = at.emplace(key, i);
+        if (!inserted && std::abs(particles.x[earlier->second] - particles.x[i]) < cell &&
+            std::abs(particles.z[earlier->second] - particles.z[i]) < cell)
+        {
+            throw FatalError(file + ": particles " + std::to_string(particles.id[earlier->second]) +
+                             " and " + std::to_string(particles.id[i]) +
+                             " lie at the same position (" + formatScalar(particles.x[i]) + " " +
+                             formatScalar(particles.z[i]) + ")");
+        }
+    }
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const char* invalid = invalidState(particles, domain, i);

@@ -256,7 +256,7 @@ TEST(DictionaryErrors, MalformedInputFiles)
         {"unclosedList", "1: unclosed '(' opened at line 1"},
         {"unknownDirective", "2: unknown directive '#inputMode'"},
         {"emptyFile", "1: file is empty"},
-        {"unterminatedString", "2: unterminated string"},
+        {"unterminatedString", "2: a string must end on the line it starts"},
     };
     for (const Case& c : cases)
     {

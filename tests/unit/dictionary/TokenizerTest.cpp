@@ -114,7 +114,7 @@ TEST(Tokenizer, CommentsAndLineNumbers)
                           "/* block\n"
                           "   comment */ b\n"
                           "c/*x*/d e//f\n"
-                          "\"multi\nline\" g\n");
+                          "\"one line\"\n g\n");
     ASSERT_EQ(t.size(), 7u);
     EXPECT_EQ(t[0].text, "a");
     EXPECT_EQ(t[0].line, 1);
@@ -124,7 +124,7 @@ TEST(Tokenizer, CommentsAndLineNumbers)
     EXPECT_EQ(t[3].text, "d");
     EXPECT_EQ(t[4].text, "e");
     EXPECT_EQ(t[4].line, 4);
-    EXPECT_EQ(t[5].text, "multi\nline");
+    EXPECT_EQ(t[5].text, "one line");
     EXPECT_EQ(t[5].line, 5);
     EXPECT_EQ(t[6].text, "g");
     EXPECT_EQ(t[6].line, 6);
@@ -149,9 +149,35 @@ TEST(Tokenizer, BracedMacroIsOneWord)
 
 TEST(Tokenizer, UnterminatedStringNamesOpeningLine)
 {
-    const std::string message = fatalMessage([] { tokens("a 1;\nb \"open\n\n"); });
+    const std::string message = fatalMessage([] { tokens("a 1;\nb \"open"); });
     EXPECT_TRUE(startsWith(message, "f:2: "));
     EXPECT_TRUE(contains(message, "unterminated string"));
+}
+
+// A string ends on its own line: a newline inside it is an error at the opening line, so that
+// no message spans several lines.
+TEST(Tokenizer, StringAcrossLinesIsRefused)
+{
+    const std::string message = fatalMessage([] { tokens("a 1;\nb \"open\nclose\";\n"); });
+    EXPECT_TRUE(startsWith(message, "f:2: "));
+    EXPECT_TRUE(contains(message, "must end on the line it starts"));
+}
+
+// A NUL (or another control character) inside a string would cut it, e.g. #include
+// "inc1<NUL>junk" including inc1, and cut the messages that quote it.
+TEST(Tokenizer, ControlCharacterInStringIsRefused)
+{
+    for (const char control : {'\0', '\t', '\x01', '\x7f'})
+    {
+        std::string text = "a 1;\n#include \"inc1";
+        text += control;
+        text += "junk\"\n";
+        const std::string message = fatalMessage([&] { tokens(text); });
+        EXPECT_TRUE(startsWith(message, "f:2: ")) << message;
+        EXPECT_TRUE(contains(message, "control character (code " +
+                                          std::to_string(static_cast<unsigned char>(control))))
+            << message;
+    }
 }
 
 TEST(Tokenizer, UnterminatedCommentNamesOpeningLine)

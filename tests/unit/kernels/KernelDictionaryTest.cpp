@@ -71,6 +71,10 @@ TEST(KernelNew, badValuesAreFatalNamingTheKeyword)
 
     const std::string hOverDp = errorFrom("kernel { hOverDp 0; }");
     EXPECT_NE(hOverDp.find("hOverDp"), std::string::npos) << hOverDp;
+    // A huge support (hOverDp 1e6 overflowed the lattice sums' int indices) is refused.
+    const std::string huge = errorFrom("kernel { hOverDp 1e6; }");
+    EXPECT_NE(huge.find("hOverDp"), std::string::npos) << huge;
+    EXPECT_NE(huge.find("(0, 5]"), std::string::npos) << huge;
 
     const std::string weight = errorFrom("kernel { type hybrid; splineWeight 1.5; }");
     EXPECT_NE(weight.find("splineWeight"), std::string::npos) << weight;

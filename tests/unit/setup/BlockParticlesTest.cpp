@@ -912,3 +912,15 @@ TEST(Phases, BadPhasesNameTheKeyword)
                          "constant/transportProperties:5: keyword 'nu'"));
     EXPECT_TRUE(contains(messageOf("phases ();\n"), "keyword 'phases'"));
 }
+
+// dp = 1e-7 m in a 10 m flume would fill 1e15 lattice cells: refused at once, before anything
+// is allocated, with the estimated count and memory, naming the keyword dp.
+TEST(BlockParticles, HugeParticleCountIsRefusedBeforeFilling)
+{
+    const std::string message =
+        errorOf("dp 1e-7; fluid { water { type box; min (0 0); max (10 0.3); phase water; } }");
+    EXPECT_NE(message.find("system/blockParticlesDict"), std::string::npos) << message;
+    EXPECT_NE(message.find("'dp'"), std::string::npos) << message;
+    EXPECT_NE(message.find("would create about 3e+14 particles"), std::string::npos) << message;
+    EXPECT_NE(message.find("GB"), std::string::npos) << message;
+}
