@@ -111,3 +111,22 @@ TEST(StartState, InterruptedWritesAreTidied)
                                                             << collection;
     }
 }
+
+// A run whose start time is its endTime says so and exits 0, writing no time folder.
+TEST(StartState, EndTimeAlreadyReachedSaysSo)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    tutorial.set("system/controlDict", "endTime", "0.01");
+    tutorial.set("system/controlDict", "writeInterval", "0.01");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    ASSERT_EQ(tutorial.times().size(), 2u);
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    const std::string log = tutorial.log("ispHMudFoam");
+    EXPECT_NE(log.find("endTime 0.01 already reached (the run starts from time 0.01): nothing "
+                       "to do"),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(log.find("Run summary"), std::string::npos) << log;
+    EXPECT_EQ(tutorial.times().size(), 2u);
+}

@@ -668,6 +668,14 @@ void IsphSolver::run(long stepLimit)
     WriteSchedule schedule(control, time_);
     const scalar eps = schedule.tolerance();
     const long lastStep = stepLimit > 0 ? stepIndex_ + stepLimit : -1;
+    if (time_ >= endTime - eps)
+    {
+        log_ << "endTime " << endTime << " already reached (the run starts from time " << time_
+             << "): nothing to do; raise endTime in system/controlDict to continue\n";
+        std::signal(SIGINT, previousInt);
+        std::signal(SIGTERM, previousTerm);
+        return;
+    }
     while (time_ < endTime - eps)
     {
         scalar dt = std::min(nextDeltaT(), endTime - time_);
