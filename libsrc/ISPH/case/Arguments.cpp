@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <omp.h>
+#include <unistd.h>
 
 namespace ISPH
 {
@@ -79,13 +80,18 @@ void printBanner(const std::string& application, const std::string& caseDir)
     const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     char date[64];
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    char host[256] = "unknown";
+    ::gethostname(host, sizeof host - 1);
     std::cout
         << "/*---------------------------------------------------------------------------*\\\n"
         << "  ISPH suite: incompressible SPH for waves over fluid mud\n"
         << "  Application : " << application << "\n"
         << "  Case        : " << std::filesystem::absolute(caseDir).lexically_normal().string()
         << "\n"
+        << "  Build       : " << ISPH_BUILD << "\n"
         << "  Date        : " << date << "\n"
+        << "  Host        : " << host << "\n"
+        << "  PID         : " << ::getpid() << "\n"
         << "  Threads     : " << omp_get_max_threads() << "\n"
         << "\\*---------------------------------------------------------------------------*/\n"
         << std::endl;

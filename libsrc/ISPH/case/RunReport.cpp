@@ -60,8 +60,9 @@ void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidu
     char line[256];
     std::snprintf(line, sizeof line,
                   "Time = %-10.6g dt = %-9.3e step %-7ld PPE %4d it, res %8.2e  surface %6zu  "
-                  "%5.1f%%  ETA %.0f s",
-                  time, dt, steps_, ppeIterations, ppeResidual, surfaceParticles, 100 * done, eta);
+                  "%5.1f%%  ClockTime %.0f s  ETA %.0f s",
+                  time, dt, steps_, ppeIterations, ppeResidual, surfaceParticles, 100 * done,
+                  elapsed, eta);
     out_ << line << std::endl;
 }
 
