@@ -1,0 +1,139 @@
+#include "ISPH/analysis/WaveMudCase.hpp"
+
+#include "ISPH/core/Error.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/particles/Phases.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+namespace ISPH
+{
+
+namespace
+{
+
+bool needs(const std::map<std::string, scalar>& overrides, std::initializer_list<const char*> keys)
+{
+    return std::any_of(keys.begin(), keys.end(),
+                       [&](const char* key) { return !overrides.count(key); });
+}
+
+Dictionary readCaseFile(const std::string& caseDir, const std::string& relative,
+                        const std::string& instead)
+{
+    const std::string path = (std::filesystem::path(caseDir) / relative).string();
+    if (!std::filesystem::exists(path))
+    {
+        throw FatalError(path + ": not found (give " + instead + " instead)");
+    }
+    return Dictionary::readFile(path);
+}
+
+// The vertical extent of the fluid boxes of `phase` in blockParticlesDict's fluid { }.
+scalar layerDepth(const Dictionary& fluid, const word& phase)
+{
+    scalar bottom = std::numeric_limits<scalar>::max();
+    scalar top = -std::numeric_limits<scalar>::max();
+    for (const std::string& name : fluid.toc())
+    {
+        if (!fluid.isDict(name))
+        {
+            continue;
+        }
+        const Dictionary& region = fluid.subDict(name);
+        if (region.get<word>("phase") != phase || region.getOrDefault<word>("type", "box") != "box")
+        {
+            continue;
+        }
+        bottom = std::min(bottom, region.get<vector>("min").z);
+        top = std::max(top, region.get<vector>("max").z);
+    }
+    if (!(top > bottom))
+    {
+        throw FatalError(fluid.file() + ": no fluid box of phase '" + phase +
+                         "' gives its layer depth (give -h1/-h2 instead)");
+    }
+    return top - bottom;
+}
+
+// T at the top level of waveProperties or in one of its sub-dictionaries.
+scalar wavePeriod(const Dictionary& waves)
+{
+    if (waves.found("T"))
+    {
+        return waves.get<scalar>("T");
+    }
+    for (const std::string& name : waves.toc())
+    {
+        if (waves.isDict(name) && waves.subDict(name).found("T"))
+        {
+            return waves.subDict(name).get<scalar>("T");
+        }
+    }
+    throw FatalError(waves.file() + ": no wave period T (give -T instead)");
+}
+
+} // namespace
+
+WaveMudCase readWaveMudCase(const std::string& caseDir,
+                            const std::map<std::string, scalar>& overrides)
+{
+    WaveMudCase result;
+    TwoLayerFluid& f = result.fluid;
+    if (needs(overrides, {"rho1", "rho2", "nu1", "nu2", "h1", "h2"}))
+    {
+        const Dictionary transport =
+            readCaseFile(caseDir, "constant/transportProperties", "-rho1 -rho2 -nu1 -nu2");
+        const Phases phases(transport);
+        if (phases.size() != 2)
+        {
+            throw FatalError(transport.file() + ": the wave-mud theory needs two phases, found " +
+                             std::to_string(phases.size()));
+        }
+        const bool firstIsWater = phases[0].rho <= phases[1].rho;
+        const Phase& water = phases[firstIsWater ? 0 : 1];
+        const Phase& mud = phases[firstIsWater ? 1 : 0];
+        result.waterPhase = water.name;
+        result.mudPhase = mud.name;
+        result.newtonianMud = mud.viscosity->newtonian();
+        f.rho1 = water.rho;
+        f.rho2 = mud.rho;
+        f.nu1 = water.nu;
+        f.nu2 = mud.nu;
+        if (needs(overrides, {"h1", "h2"}))
+        {
+            const Dictionary block =
+                readCaseFile(caseDir, "system/blockParticlesDict", "-h1 and -h2");
+            f.h1 = layerDepth(block.subDict("fluid"), water.name);
+            f.h2 = layerDepth(block.subDict("fluid"), mud.name);
+        }
+    }
+    if (!overrides.count("T"))
+    {
+        result.T = wavePeriod(readCaseFile(caseDir, "constant/waveProperties", "-T"));
+    }
+    const std::string gPath = (std::filesystem::path(caseDir) / "constant/g").string();
+    if (std::filesystem::exists(gPath))
+    {
+        const vector g = Dictionary::readFile(gPath).get<vector>("value");
+        f.g = std::sqrt(g.x * g.x + g.z * g.z);
+    }
+    const std::map<std::string, scalar*> targets = {{"h1", &f.h1},     {"h2", &f.h2},
+                                                    {"rho1", &f.rho1}, {"rho2", &f.rho2},
+                                                    {"nu1", &f.nu1},   {"nu2", &f.nu2},
+                                                    {"T", &result.T}};
+    for (const auto& [key, value] : overrides)
+    {
+        const auto target = targets.find(key);
+        if (target == targets.end())
+        {
+            throw FatalError("readWaveMudCase: unknown override '" + key + "'");
+        }
+        *target->second = value;
+    }
+    return result;
+}
+
+} // namespace ISPH
