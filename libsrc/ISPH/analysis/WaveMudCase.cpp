@@ -136,4 +136,10 @@ WaveMudCase readWaveMudCase(const std::string& caseDir,
     return result;
 }
 
+scalar readWavePeriod(const std::string& caseDir)
+{
+    const std::string path = (std::filesystem::path(caseDir) / "constant/waveProperties").string();
+    return std::filesystem::exists(path) ? wavePeriod(Dictionary::readFile(path)) : 0;
+}
+
 } // namespace ISPH

@@ -31,4 +31,8 @@ struct WaveMudCase
 WaveMudCase readWaveMudCase(const std::string& caseDir,
                             const std::map<std::string, scalar>& overrides);
 
+/// The period T of <caseDir>/constant/waveProperties (top level or in a sub-dictionary); 0 when
+/// the file is missing. Throws FatalError when the file has no T.
+scalar readWavePeriod(const std::string& caseDir);
+
 } // namespace ISPH

@@ -1,0 +1,43 @@
+#pragma once
+// The waveProbes post-processor on a case: finds the surfaceElevation records, measures the
+// wave heights at each gauge over a window, fits k_i (analysis/WaveProbes.hpp) and writes
+// postProcessing/waveProbes/{waveHeights.dat, decayFit.dat, waveProbes.gp} (and the PNGs with
+// gnuplot).
+
+#include "ISPH/analysis/WaveProbes.hpp"
+#include "ISPH/case/TimeRange.hpp"
+
+#include <string>
+
+namespace ISPH
+{
+
+struct WaveProbesOptions
+{
+    std::string caseDir = ".";
+    std::string name;         // function object; empty: the one surfaceElevation in the case
+    TimeRange window;         // unbounded: the second half of the record
+    bool latestTime = false;  // only the latest start-time folder (the last restart)
+    scalar period = 0;        // 0: constant/waveProperties' T, else the zero-crossing estimate
+    scalar xMin = -1e300;     // gauges in the k_i fit
+    scalar xMax = 1e300;
+    bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic
+};
+
+struct WaveProbesResult
+{
+    GaugeRecords records;
+    std::string sourceDir; // postProcessing/<name>
+    scalar t0 = 0, t1 = 0, period = 0;
+    std::vector<ZeroCrossingWaves> zeroCrossing;
+    std::vector<scalar> firstHarmonic;
+    DecayFit fit;
+    std::string outputDir;
+    bool plotted = false;
+};
+
+/// Throws FatalError with a message that says what is missing (no postProcessing, no
+/// surfaceElevation function object, several without -name, an empty window).
+WaveProbesResult runWaveProbes(const WaveProbesOptions& options);
+
+} // namespace ISPH
