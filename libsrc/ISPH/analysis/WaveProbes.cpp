@@ -131,16 +131,27 @@ ZeroCrossingWaves zeroCrossingWaves(const std::vector<scalar>& t, const std::vec
         mean += e;
     }
     mean /= static_cast<scalar>(eta.size());
-    // Up-crossings of the mean level, interpolated in time.
+    scalar variance = 0;
+    for (const scalar e : eta)
+    {
+        variance += (e - mean) * (e - mean);
+    }
+    // Up-crossings of the mean level, interpolated in time. A crossing counts only after the
+    // record has been below mean - band (a hysteresis of a quarter of the standard deviation),
+    // so that noise about the mean level does not split a wave.
+    const scalar band = 0.25 * std::sqrt(variance / static_cast<scalar>(eta.size()));
     std::vector<std::size_t> index;
     std::vector<scalar> when;
+    bool armed = false;
     for (std::size_t i = 1; i < eta.size(); ++i)
     {
-        if (eta[i - 1] < mean && eta[i] >= mean)
+        armed = armed || eta[i - 1] < mean - band;
+        if (armed && eta[i - 1] < mean && eta[i] >= mean)
         {
             index.push_back(i);
             when.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - eta[i - 1]) /
                                           (eta[i] - eta[i - 1]));
+            armed = false;
         }
     }
     scalar heights = 0;

@@ -87,13 +87,15 @@ TEST(TheoryWaveMud, WaterOverWaterIsOneLayer)
 
 // T = 20 s over 0.2 m of water (k h1 = 0.045) and 0.02 m of mud, the water nearly inviscid
 // (nu1 = 1e-12 m2/s, so that its own boundary layer does not count): Gade's relation to 0.1 % in
-// k_r and 1 % in k_i, from a thick Stokes layer (nu2 = 1e-2) through the damping peak
-// (sqrt(2 nu2 / omega) about h2 at nu2 = 1e-4) to a thin one (nu2 = 1e-5).
+// k_r and 1 % in k_i, from a Stokes layer thicker than the mud (nu2 = 1e-3) through the damping
+// peak (sqrt(2 nu2 / omega) about h2 at nu2 = 1e-4) to a thin one (nu2 = 1e-5). (At nu2 = 1e-2
+// the mud barely moves and the water's own boundary layer, 7e-7 1/m even at nu1 = 1e-12, is 2 %
+// of the mud's 3.6e-5 1/m.)
 TEST(TheoryWaveMud, LongWavesOverAThinLayerTendToGade)
 {
     scalar peak = 0;
     scalar peakNu = 0;
-    for (const scalar nu2 : {1e-5, 1e-4, 4e-4, 1e-3, 1e-2})
+    for (const scalar nu2 : {1e-5, 1e-4, 4e-4, 1e-3})
     {
         const TwoLayerFluid fluid{0.2, 0.02, 1000, 1300, 1e-12, nu2, g};
         const complex gade = gadeWaveNumber(fluid, 20);
