@@ -16,8 +16,8 @@ bool plotWithGnuplot(const std::string& directory, const std::string& name,
     {
         return false;
     }
-    const std::string command = "cd '" + directory + "' && gnuplot '" + name + "' > '" + name +
-                                ".log' 2>&1";
+    const std::string command =
+        "cd '" + directory + "' && gnuplot '" + name + "' > '" + name + ".log' 2>&1";
     return std::system(command.c_str()) == 0;
 }
 

@@ -129,8 +129,8 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
             continue;
         }
         const std::size_t j = match->second;
-        samples.push_back({0.5 * (first.z[i] + last.z[j]), (last.x[j] - first.x[i]) / duration,
-                           first.phase[i]});
+        samples.push_back(
+            {0.5 * (first.z[i] + last.z[j]), (last.x[j] - first.x[i]) / duration, first.phase[i]});
     }
     if (samples.empty())
     {
@@ -144,8 +144,7 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
         zHigh = std::max(zHigh, s.z);
     }
     const scalar dz = options.dz > 0 ? options.dz : std::max((zHigh - zLow) / 20, scalar(1e-12));
-    const std::size_t nBins =
-        static_cast<std::size_t>(std::floor((zHigh - zLow) / dz + 1e-9)) + 1;
+    const std::size_t nBins = static_cast<std::size_t>(std::floor((zHigh - zLow) / dz + 1e-9)) + 1;
     profile.bins.resize(nBins);
     for (std::size_t k = 0; k < nBins; ++k)
     {
@@ -168,8 +167,8 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     out.precision(8);
     out << "# massTransport: Lagrangian mean drift (x(t_b) - x(t_a)) / (t_b - t_a), t_a = "
         << profile.ta << " s, t_b = " << profile.tb << " s (" << profile.periods
-        << " periods of T = " << period << " s), x(t_a) in [" << options.xMin
-        << ", " << options.xMax << "] m, bins of " << dz << " m by mean elevation\n# z [m]";
+        << " periods of T = " << period << " s), x(t_a) in [" << options.xMin << ", "
+        << options.xMax << "] m, bins of " << dz << " m by mean elevation\n# z [m]";
     for (const std::string& name : profile.phaseNames)
     {
         out << "  u_" << name << " [m/s]";

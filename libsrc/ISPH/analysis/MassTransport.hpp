@@ -22,7 +22,7 @@ struct MassTransportOptions
     scalar period = 0;    // 0: constant/waveProperties' T
     scalar xMin = -1e300; // window of x(t_a)
     scalar xMax = 1e300;
-    scalar dz = 0;        // bin height; 0: 20 bins over the particles' elevations
+    scalar dz = 0; // bin height; 0: 20 bins over the particles' elevations
 };
 
 struct DriftBin

@@ -120,10 +120,9 @@ WaveMudCase readWaveMudCase(const std::string& caseDir,
         const vector g = Dictionary::readFile(gPath).get<vector>("value");
         f.g = std::sqrt(g.x * g.x + g.z * g.z);
     }
-    const std::map<std::string, scalar*> targets = {{"h1", &f.h1},     {"h2", &f.h2},
-                                                    {"rho1", &f.rho1}, {"rho2", &f.rho2},
-                                                    {"nu1", &f.nu1},   {"nu2", &f.nu2},
-                                                    {"T", &result.T}};
+    const std::map<std::string, scalar*> targets = {
+        {"h1", &f.h1},   {"h2", &f.h2},   {"rho1", &f.rho1}, {"rho2", &f.rho2},
+        {"nu1", &f.nu1}, {"nu2", &f.nu2}, {"T", &result.T}};
     for (const auto& [key, value] : overrides)
     {
         const auto target = targets.find(key);

@@ -149,8 +149,8 @@ ZeroCrossingWaves zeroCrossingWaves(const std::vector<scalar>& t, const std::vec
         if (armed && eta[i - 1] < mean && eta[i] >= mean)
         {
             index.push_back(i);
-            when.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - eta[i - 1]) /
-                                          (eta[i] - eta[i - 1]));
+            when.push_back(t[i - 1] +
+                           (t[i] - t[i - 1]) * (mean - eta[i - 1]) / (eta[i] - eta[i - 1]));
             armed = false;
         }
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Wave heights at gauges and the spatial damping k_i: what the waveProbes post-processor computes
-// from the surfaceElevation function object's postProcessing/<name>/<startTime>/surfaceElevation.dat
+// from the surfaceElevation function object's
+// postProcessing/<name>/<startTime>/surfaceElevation.dat
 // ("# time [s]  eta(x=0.5) [m]  ..." header, then one row per execution).
 //
 // - Zero-crossing height: the mean over the whole waves in the window (between successive
@@ -8,7 +9,8 @@
 // - First-harmonic height: eta = c + a cos(omega t) + b sin(omega t) fitted by least squares over
 //   the window at the period T; H = 2 sqrt(a^2 + b^2).
 // - k_i: the least-squares line ln H = ln H0 - k_i x (paper eq. 45) through the gauges, with the
-//   standard error of the slope sqrt(s^2 / sum (x - xbar)^2), s^2 = residual sum of squares / (n-2).
+//   standard error of the slope sqrt(s^2 / sum (x - xbar)^2), s^2 = residual sum of squares /
+//   (n-2).
 
 #include "ISPH/core/Types.hpp"
 

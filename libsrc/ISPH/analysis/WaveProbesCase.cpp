@@ -52,8 +52,8 @@ std::string recordsFolder(const WaveProbesOptions& options)
     if (found.size() > 1)
     {
         std::sort(found.begin(), found.end());
-        throw FatalError("several surfaceElevation function objects under " + root.string() +
-                         " (" + found.front() + ", ...): choose one with -name");
+        throw FatalError("several surfaceElevation function objects under " + root.string() + " (" +
+                         found.front() + ", ...): choose one with -name");
     }
     return found.front();
 }
@@ -80,8 +80,7 @@ std::string plotScript(const WaveProbesResult& r, const std::string& etaFile)
     }
     gp << "\nset output 'waveHeight.png'\nset xlabel 'x [m]'\nset ylabel 'H [m]'\n"
        << "set title 'wave height envelope'\n"
-       << "plot 'waveHeights.dat' using 1:" << 3
-       << " with points pt 7 title 'first harmonic', \\\n"
+       << "plot 'waveHeights.dat' using 1:" << 3 << " with points pt 7 title 'first harmonic', \\\n"
        << "     'waveHeights.dat' using 1:2 with points pt 6 title 'zero crossing', \\\n"
        << "     'decayFit.dat' using 1:2 with lines title 'H0 exp(-k_i x), k_i = "
        << format(r.fit.ki) << " +- " << format(r.fit.kiError) << " 1/m'\n";
@@ -101,8 +100,8 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     }
     for (const TimeFolder& start : starts)
     {
-        appendRecords(r.records,
-                      readSurfaceElevation(r.sourceDir + "/" + start.name + "/surfaceElevation.dat"));
+        appendRecords(r.records, readSurfaceElevation(r.sourceDir + "/" + start.name +
+                                                      "/surfaceElevation.dat"));
     }
     if (r.records.time.size() < 3)
     {
@@ -157,8 +156,8 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     fs::create_directories(r.outputDir);
     std::ostringstream heights;
     heights.precision(8);
-    heights << "# waveProbes: wave heights of " << r.sourceDir << ", window t = [" << r.t0
-            << ", " << r.t1 << "] s, T = " << r.period << " s\n"
+    heights << "# waveProbes: wave heights of " << r.sourceDir << ", window t = [" << r.t0 << ", "
+            << r.t1 << "] s, T = " << r.period << " s\n"
             << "# x [m]  H_zeroCrossing [m]  H_firstHarmonic [m]  waves  T_zeroCrossing [s]\n";
     for (std::size_t g = 0; g < r.records.x.size(); ++g)
     {
@@ -171,8 +170,8 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     fit.precision(8);
     fit << "# waveProbes: H = H0 exp(-k_i x) fitted to the "
         << (options.zeroCrossing ? "zero-crossing" : "first-harmonic") << " heights of "
-        << r.fit.points << " gauges: k_i = " << r.fit.ki << " 1/m, standard error "
-        << r.fit.kiError << " 1/m, H0 = " << r.fit.H0 << " m\n# x [m]  H_fit [m]\n";
+        << r.fit.points << " gauges: k_i = " << r.fit.ki << " 1/m, standard error " << r.fit.kiError
+        << " 1/m, H0 = " << r.fit.H0 << " m\n# x [m]  H_fit [m]\n";
     const scalar xa = r.records.x.front(), xb = r.records.x.back();
     for (int i = 0; i <= 100; ++i)
     {

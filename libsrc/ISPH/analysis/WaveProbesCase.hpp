@@ -15,11 +15,11 @@ namespace ISPH
 struct WaveProbesOptions
 {
     std::string caseDir = ".";
-    std::string name;         // function object; empty: the one surfaceElevation in the case
-    TimeRange window;         // unbounded: the second half of the record
-    bool latestTime = false;  // only the latest start-time folder (the last restart)
-    scalar period = 0;        // 0: constant/waveProperties' T, else the zero-crossing estimate
-    scalar xMin = -1e300;     // gauges in the k_i fit
+    std::string name;        // function object; empty: the one surfaceElevation in the case
+    TimeRange window;        // unbounded: the second half of the record
+    bool latestTime = false; // only the latest start-time folder (the last restart)
+    scalar period = 0;       // 0: constant/waveProperties' T, else the zero-crossing estimate
+    scalar xMin = -1e300;    // gauges in the k_i fit
     scalar xMax = 1e300;
     bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic
 };

@@ -16,8 +16,11 @@ struct TimeRange
     scalar to = std::numeric_limits<scalar>::max();
 
     bool contains(scalar t) const { return t >= from && t <= to; }
-    bool bounded() const { return from > -std::numeric_limits<scalar>::max() ||
-                                  to < std::numeric_limits<scalar>::max(); }
+    bool bounded() const
+    {
+        return from > -std::numeric_limits<scalar>::max() ||
+               to < std::numeric_limits<scalar>::max();
+    }
 };
 
 /// Throws FatalError for a malformed range or from > to.

@@ -215,9 +215,8 @@ WaveNumberRoot newtonOnDeterminant(const std::function<Matrix(complex)>& matrix,
         }
     }
     throw FatalError(std::string("wave-mud theory: Newton's method on the ") + what +
-                     " dispersion relation did not converge from k = " +
-                     std::to_string(k0.real()) + " 1/m (last relative step " +
-                     std::to_string(root.lastStep) + ")");
+                     " dispersion relation did not converge from k = " + std::to_string(k0.real()) +
+                     " 1/m (last relative step " + std::to_string(root.lastStep) + ")");
 }
 
 } // namespace

@@ -41,8 +41,10 @@ TEST(TheoryWaveMud, TableOfDalrympleLiuRoots)
     for (const MudRow& row : table)
     {
         const WaveNumberRoot root = dalrympleLiuWaveNumber(flume(row.nu2), row.T);
-        EXPECT_NEAR(root.k.real(), row.kr, 1e-5 * row.kr) << "T = " << row.T << ", nu2 = " << row.nu2;
-        EXPECT_NEAR(root.k.imag(), row.ki, 5e-4 * row.ki) << "T = " << row.T << ", nu2 = " << row.nu2;
+        EXPECT_NEAR(root.k.real(), row.kr, 1e-5 * row.kr)
+            << "T = " << row.T << ", nu2 = " << row.nu2;
+        EXPECT_NEAR(root.k.imag(), row.ki, 5e-4 * row.ki)
+            << "T = " << row.T << ", nu2 = " << row.nu2;
         EXPECT_LT(root.lastStep, 1e-12);
     }
 }

@@ -14,16 +14,18 @@ int main(int argc, char** argv)
     namespace po = boost::program_options;
     po::options_description options("massTransport");
     auto add = options.add_options();
-    add("time", po::value<std::string>(), "time folders a:b to choose t_a (the first) and t_b "
-                                          "from; default: all");
+    add("time", po::value<std::string>(),
+        "time folders a:b to choose t_a (the first) and t_b "
+        "from; default: all");
     add("T", po::value<scalar>(), "wave period (s); default: constant/waveProperties");
     add("xmin", po::value<scalar>(), "smallest x(t_a) of the particles averaged (m)");
     add("xmax", po::value<scalar>(), "largest x(t_a) of the particles averaged (m)");
     add("dz", po::value<scalar>(), "bin height (m); default: 20 bins");
-    const Arguments args(argc, argv, "massTransport",
-                         "Lagrangian mean drift of the fluid particles over a whole number of wave\n"
-                         "periods, binned by elevation and averaged over an x window.",
-                         options);
+    const Arguments args(
+        argc, argv, "massTransport",
+        "Lagrangian mean drift of the fluid particles over a whole number of wave\n"
+        "periods, binned by elevation and averaged over an x window.",
+        options);
     try
     {
         MassTransportOptions o;

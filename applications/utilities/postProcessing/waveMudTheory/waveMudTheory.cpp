@@ -16,9 +16,8 @@ int main(int argc, char** argv)
     namespace po = boost::program_options;
     po::options_description options("Overrides (default: from the case)");
     const char* keys[] = {"h1", "h2", "T", "rho1", "rho2", "nu1", "nu2"};
-    const char* help[] = {"water depth (m)",         "mud depth (m)",
-                          "wave period (s)",         "water density (kg/m3)",
-                          "mud density (kg/m3)",     "water viscosity (m2/s)",
+    const char* help[] = {"water depth (m)",       "mud depth (m)",       "wave period (s)",
+                          "water density (kg/m3)", "mud density (kg/m3)", "water viscosity (m2/s)",
                           "mud viscosity (m2/s)"};
     for (int i = 0; i < 7; ++i)
     {

@@ -15,21 +15,25 @@ int main(int argc, char** argv)
     namespace po = boost::program_options;
     po::options_description options("waveProbes");
     auto add = options.add_options();
-    add("time", po::value<std::string>(), "window a:b (s) of steady waves; default: the second "
-                                          "half of the record");
+    add("time", po::value<std::string>(),
+        "window a:b (s) of steady waves; default: the second "
+        "half of the record");
     add("latestTime", "use only the latest start-time folder (the last restart)");
-    add("name", po::value<std::string>(), "the surfaceElevation function object (its folder "
-                                          "under postProcessing)");
-    add("T", po::value<scalar>(), "wave period (s); default: constant/waveProperties, else the "
-                                  "median zero-crossing period");
+    add("name", po::value<std::string>(),
+        "the surfaceElevation function object (its folder "
+        "under postProcessing)");
+    add("T", po::value<scalar>(),
+        "wave period (s); default: constant/waveProperties, else the "
+        "median zero-crossing period");
     add("xmin", po::value<scalar>(), "smallest gauge x in the k_i fit (m)");
     add("xmax", po::value<scalar>(), "largest gauge x in the k_i fit (m)");
     add("zeroCrossing", "fit the zero-crossing heights (default: the first-harmonic heights)");
     add("theory", "also print the two-layer theory's k_i for the case (waveMudTheory)");
-    const Arguments args(argc, argv, "waveProbes",
-                         "Wave heights at the surfaceElevation gauges over a window, the envelope\n"
-                         "H(x) and k_i from ln H = ln H0 - k_i x; writes postProcessing/waveProbes.",
-                         options);
+    const Arguments args(
+        argc, argv, "waveProbes",
+        "Wave heights at the surfaceElevation gauges over a window, the envelope\n"
+        "H(x) and k_i from ln H = ln H0 - k_i x; writes postProcessing/waveProbes.",
+        options);
     try
     {
         WaveProbesOptions o;
