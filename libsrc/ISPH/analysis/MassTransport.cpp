@@ -54,7 +54,7 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     std::vector<TimeFolder> folders;
     for (const TimeFolder& folder : listTimeFolders(options.caseDir, "particles.vtp"))
     {
-        if (options.times.contains(folder.value))
+        if (options.window.times.contains(folder.value))
         {
             folders.push_back(folder);
         }
@@ -63,9 +63,10 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     {
         throw FatalError("mass transport: fewer than two time folders with particles.vtp in " +
                          fs::absolute(options.caseDir).lexically_normal().string() +
-                         (options.times.bounded() ? " within -time" : ""));
+                         (options.window.times.bounded() ? " within -time" : ""));
     }
-    const scalar period = options.period > 0 ? options.period : readWavePeriod(options.caseDir);
+    const scalar period =
+        options.window.period > 0 ? options.window.period : readWavePeriod(options.caseDir);
     if (!(period > 0))
     {
         throw FatalError("mass transport: no wave period: give -T or constant/waveProperties");
@@ -118,8 +119,8 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     const scalar duration = profile.tb - profile.ta;
     for (std::size_t i = 0; i < first.size(); ++i)
     {
-        if (first.kind[i] != ParticleKind::fluid || first.x[i] < options.xMin ||
-            first.x[i] > options.xMax)
+        if (first.kind[i] != ParticleKind::fluid || first.x[i] < options.window.xMin ||
+            first.x[i] > options.window.xMax)
         {
             continue;
         }
@@ -167,8 +168,8 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     out.precision(8);
     out << "# massTransport: Lagrangian mean drift (x(t_b) - x(t_a)) / (t_b - t_a), t_a = "
         << profile.ta << " s, t_b = " << profile.tb << " s (" << profile.periods
-        << " periods of T = " << period << " s), x(t_a) in [" << options.xMin << ", "
-        << options.xMax << "] m, bins of " << dz << " m by mean elevation\n# z [m]";
+        << " periods of T = " << period << " s), x(t_a) in [" << options.window.xMin << ", "
+        << options.window.xMax << "] m, bins of " << dz << " m by mean elevation\n# z [m]";
     for (const std::string& name : profile.phaseNames)
     {
         out << "  u_" << name << " [m/s]";

@@ -6,7 +6,7 @@
 // time folders' particles.vtp. (A periodic wrap between t_a and t_b is not undone: use it on
 // flumes.)
 
-#include "ISPH/case/TimeRange.hpp"
+#include "ISPH/analysis/SampleWindow.hpp"
 #include "ISPH/core/Types.hpp"
 
 #include <string>
@@ -18,11 +18,9 @@ namespace ISPH
 struct MassTransportOptions
 {
     std::string caseDir = ".";
-    TimeRange times;      // time folders to choose t_a and t_b from (default: all)
-    scalar period = 0;    // 0: constant/waveProperties' T
-    scalar xMin = -1e300; // window of x(t_a)
-    scalar xMax = 1e300;
-    scalar dz = 0; // bin height; 0: 20 bins over the particles' elevations
+    SampleWindow window; // time folders to choose t_a and t_b from (default: all); period 0:
+                         // waveProperties' T; the window of x(t_a)
+    scalar dz = 0;       // bin height; 0: 20 bins over the particles' elevations
 };
 
 struct DriftBin

@@ -109,8 +109,9 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     }
     const scalar first = r.records.time.front();
     const scalar last = r.records.time.back();
-    r.t0 = options.window.bounded() ? std::max(options.window.from, first) : 0.5 * (first + last);
-    r.t1 = options.window.bounded() ? std::min(options.window.to, last) : last;
+    r.t0 = options.window.times.bounded() ? std::max(options.window.times.from, first)
+                                          : 0.5 * (first + last);
+    r.t1 = options.window.times.bounded() ? std::min(options.window.times.to, last) : last;
     if (!(r.t1 > r.t0))
     {
         throw FatalError("the window t = [" + format(r.t0) + ", " + format(r.t1) +
@@ -129,7 +130,7 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
             periods.push_back(r.zeroCrossing.back().period);
         }
     }
-    r.period = options.period > 0 ? options.period : readWavePeriod(options.caseDir);
+    r.period = options.window.period > 0 ? options.window.period : readWavePeriod(options.caseDir);
     if (!(r.period > 0))
     {
         if (periods.empty())
@@ -150,7 +151,7 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     }
     r.fit = fitExponentialDecay(r.records.x,
                                 options.zeroCrossing ? zeroCrossingHeights : r.firstHarmonic,
-                                options.xMin, options.xMax);
+                                options.window.xMin, options.window.xMax);
 
     r.outputDir = (fs::path(options.caseDir) / "postProcessing/waveProbes").string();
     fs::create_directories(r.outputDir);

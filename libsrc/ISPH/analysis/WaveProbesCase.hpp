@@ -4,8 +4,8 @@
 // postProcessing/waveProbes/{waveHeights.dat, decayFit.dat, waveProbes.gp} (and the PNGs with
 // gnuplot).
 
+#include "ISPH/analysis/SampleWindow.hpp"
 #include "ISPH/analysis/WaveProbes.hpp"
-#include "ISPH/case/TimeRange.hpp"
 
 #include <string>
 
@@ -15,12 +15,11 @@ namespace ISPH
 struct WaveProbesOptions
 {
     std::string caseDir = ".";
-    std::string name;        // function object; empty: the one surfaceElevation in the case
-    TimeRange window;        // unbounded: the second half of the record
-    bool latestTime = false; // only the latest start-time folder (the last restart)
-    scalar period = 0;       // 0: constant/waveProperties' T, else the zero-crossing estimate
-    scalar xMin = -1e300;    // gauges in the k_i fit
-    scalar xMax = 1e300;
+    std::string name;          // function object; empty: the one surfaceElevation in the case
+    SampleWindow window;       // times unbounded: the second half of the record; period 0:
+                               // waveProperties' T, else the zero-crossing estimate; the x
+                               // window selects the gauges of the k_i fit
+    bool latestTime = false;   // only the latest start-time folder (the last restart)
     bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic
 };
 

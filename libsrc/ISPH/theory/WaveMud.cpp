@@ -90,87 +90,73 @@ struct Layer
     }
 };
 
-// The 10 x 10 matrix of WaveMud.hpp: unknowns (A1 B1 C1 D1 A2 B2 C2 D2 eta zeta).
-Matrix viscousMatrix(const TwoLayerFluid& f, scalar omega, complex k)
+// The matrix of the boundary conditions of WaveMud.hpp. Viscous: 10 x 10, unknowns
+// (A1 B1 C1 D1 A2 B2 C2 D2 eta zeta). Inviscid (nu = 0): the potentials only, 6 x 6, unknowns
+// (A1 B1 A2 B2 eta zeta), without the shear-stress and tangential-velocity conditions (no slip
+// at the bed becomes no flux).
+Matrix boundaryMatrix(const TwoLayerFluid& f, scalar omega, complex k, bool viscous)
 {
     const scalar h = f.h1 + f.h2;
-    const Layer water{0, -f.h1, f.rho1, f.rho1 * f.nu1, k, std::sqrt(k * k - I * omega / f.nu1)};
-    const Layer mud{-f.h1, -h, f.rho2, f.rho2 * f.nu2, k, std::sqrt(k * k - I * omega / f.nu2)};
-    Matrix M = Matrix::Zero(10, 10);
+    const auto stokes = [&](scalar nu)
+    { return viscous ? std::sqrt(k * k - I * omega / nu) : complex(1); };
+    const scalar mu1 = viscous ? f.rho1 * f.nu1 : 0;
+    const scalar mu2 = viscous ? f.rho2 * f.nu2 : 0;
+    const Layer water{0, -f.h1, f.rho1, mu1, k, stokes(f.nu1)};
+    const Layer mud{-f.h1, -h, f.rho2, mu2, k, stokes(f.nu2)};
+    const int modes = viscous ? 4 : 2; // unknowns per layer
+    const int eta = 2 * modes;
+    const int zeta = eta + 1;
+    Matrix M = Matrix::Zero(eta + 2, eta + 2);
+    int row = 0;
+    // Adds sign * values to the current row's columns of the layer that starts at `column`.
+    const auto put = [&](int column, const complex* values, scalar sign)
+    {
+        for (int j = 0; j < modes; ++j)
+        {
+            M(row, column + j) += sign * values[j];
+        }
+    };
     complex u[4], w[4], tau[4], sigma[4];
     complex u2[4], w2[4], tau2[4], sigma2[4];
 
     water.rows(0, omega, u, w, tau, sigma);
-    for (int j = 0; j < 4; ++j)
+    put(0, w, 1); // w1 = -i omega eta
+    M(row++, eta) = I * omega;
+    if (viscous)
     {
-        M(0, j) = w[j];
-        M(1, j) = tau[j];
-        M(2, j) = sigma[j];
+        put(0, tau, 1);
+        ++row;
     }
-    M(0, 8) = I * omega;    // w1 = -i omega eta
-    M(2, 8) = f.rho1 * f.g; // sigma includes rho1 g eta
+    put(0, sigma, 1); // sigma includes rho1 g eta
+    M(row++, eta) = f.rho1 * f.g;
 
     water.rows(-f.h1, omega, u, w, tau, sigma);
     mud.rows(-f.h1, omega, u2, w2, tau2, sigma2);
-    for (int j = 0; j < 4; ++j)
+    put(0, w, 1);
+    M(row++, zeta) = I * omega;
+    put(0, w, 1);
+    put(modes, w2, -1);
+    ++row;
+    if (viscous)
     {
-        M(3, j) = w[j];
-        M(4, j) = w[j];
-        M(4, 4 + j) = -w2[j];
-        M(5, j) = u[j];
-        M(5, 4 + j) = -u2[j];
-        M(6, j) = tau[j];
-        M(6, 4 + j) = -tau2[j];
-        M(7, j) = sigma[j];
-        M(7, 4 + j) = -sigma2[j];
+        put(0, u, 1);
+        put(modes, u2, -1);
+        ++row;
+        put(0, tau, 1);
+        put(modes, tau2, -1);
+        ++row;
     }
-    M(3, 9) = I * omega;
-    M(7, 9) = (f.rho1 - f.rho2) * f.g;
+    put(0, sigma, 1);
+    put(modes, sigma2, -1);
+    M(row++, zeta) = (f.rho1 - f.rho2) * f.g;
 
     mud.rows(-h, omega, u2, w2, tau2, sigma2);
-    for (int j = 0; j < 4; ++j)
+    if (viscous)
     {
-        M(8, 4 + j) = u2[j];
-        M(9, 4 + j) = w2[j];
+        put(modes, u2, 1);
+        ++row;
     }
-    return M;
-}
-
-// The inviscid problem: unknowns (A1 B1 A2 B2 eta zeta); surface kinematic and dynamic,
-// interface kinematic, w continuity and pressure continuity, no flux through the bed.
-Matrix inviscidMatrix(const TwoLayerFluid& f, scalar omega, complex k)
-{
-    const scalar h = f.h1 + f.h2;
-    const Layer water{0, -f.h1, f.rho1, 0, k, 1};
-    const Layer mud{-f.h1, -h, f.rho2, 0, k, 1};
-    Matrix M = Matrix::Zero(6, 6);
-    complex u[4], w[4], tau[4], sigma[4];
-    complex u2[4], w2[4], tau2[4], sigma2[4];
-    water.rows(0, omega, u, w, tau, sigma);
-    for (int j = 0; j < 2; ++j)
-    {
-        M(0, j) = w[j];
-        M(1, j) = sigma[j];
-    }
-    M(0, 4) = I * omega;
-    M(1, 4) = f.rho1 * f.g;
-    water.rows(-f.h1, omega, u, w, tau, sigma);
-    mud.rows(-f.h1, omega, u2, w2, tau2, sigma2);
-    for (int j = 0; j < 2; ++j)
-    {
-        M(2, j) = w[j];
-        M(3, j) = w[j];
-        M(3, 2 + j) = -w2[j];
-        M(4, j) = sigma[j];
-        M(4, 2 + j) = -sigma2[j];
-    }
-    M(2, 5) = I * omega;
-    M(4, 5) = (f.rho1 - f.rho2) * f.g;
-    mud.rows(-h, omega, u2, w2, tau2, sigma2);
-    for (int j = 0; j < 2; ++j)
-    {
-        M(5, 2 + j) = w2[j];
-    }
+    put(modes, w2, 1);
     return M;
 }
 
@@ -228,8 +214,9 @@ scalar inviscidTwoLayerWaveNumber(const TwoLayerFluid& fluid, scalar T)
     // The surface mode lies between the one-layer roots of depth h1 + h2 (rho2 = rho1) and h1
     // (rho2 -> infinity); start from the first.
     const scalar k0 = waveNumber(omega, fluid.h1 + fluid.h2, fluid.g);
-    const WaveNumberRoot root = newtonOnDeterminant(
-        [&](complex k) { return inviscidMatrix(fluid, omega, k); }, k0, "inviscid two-layer");
+    const WaveNumberRoot root =
+        newtonOnDeterminant([&](complex k) { return boundaryMatrix(fluid, omega, k, false); }, k0,
+                            "inviscid two-layer");
     return root.k.real();
 }
 
@@ -238,7 +225,7 @@ WaveNumberRoot dalrympleLiuWaveNumber(const TwoLayerFluid& fluid, scalar T)
     checkFluid(fluid, T, true);
     const scalar omega = 2 * pi / T;
     const scalar k0 = inviscidTwoLayerWaveNumber(fluid, T);
-    return newtonOnDeterminant([&](complex k) { return viscousMatrix(fluid, omega, k); },
+    return newtonOnDeterminant([&](complex k) { return boundaryMatrix(fluid, omega, k, true); },
                                complex(k0, 0), "viscous two-layer");
 }
 

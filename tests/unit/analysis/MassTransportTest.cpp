@@ -71,10 +71,10 @@ TEST(MassTransport, RecoversKnownDriftProfile)
     const fs::path dir = writeDriftingCase("massTransport");
     MassTransportOptions options;
     options.caseDir = dir.string();
-    options.period = T;
+    options.window.period = T;
     options.dz = 0.02;
-    options.xMin = 0.1;
-    options.xMax = 0.3;
+    options.window.xMin = 0.1;
+    options.window.xMax = 0.3;
     const MassTransportProfile p = runMassTransport(options);
     EXPECT_EQ(p.periods, 3);
     EXPECT_NEAR(p.ta, 0, 1e-12);
@@ -95,7 +95,7 @@ TEST(MassTransport, RecoversKnownDriftProfile)
     }
     EXPECT_TRUE(fs::exists(dir / "postProcessing/massTransport/massTransport.dat"));
     // -time 1: starts at t_a = 1, and the last whole period is then t_b = 3.
-    options.times = parseTimeRange("1:");
+    options.window.times = parseTimeRange("1:");
     const MassTransportProfile later = runMassTransport(options);
     EXPECT_EQ(later.periods, 2);
     EXPECT_NEAR(later.ta, 1, 1e-12);

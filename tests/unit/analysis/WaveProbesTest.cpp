@@ -72,7 +72,7 @@ TEST(WaveProbes, RecoversKnownDampingWithinItsStandardError)
     {
         WaveProbesOptions options;
         options.caseDir = dir.string();
-        options.window = parseTimeRange("10:20");
+        options.window.times = parseTimeRange("10:20");
         options.zeroCrossing = zeroCrossing;
         const WaveProbesResult r = runWaveProbes(options);
         EXPECT_EQ(r.records.x.size(), 15u);

@@ -13,14 +13,10 @@ int main(int argc, char** argv)
     using namespace ISPH;
     namespace po = boost::program_options;
     po::options_description options("massTransport");
-    auto add = options.add_options();
-    add("time", po::value<std::string>(),
-        "time folders a:b to choose t_a (the first) and t_b "
-        "from; default: all");
-    add("T", po::value<scalar>(), "wave period (s); default: constant/waveProperties");
-    add("xmin", po::value<scalar>(), "smallest x(t_a) of the particles averaged (m)");
-    add("xmax", po::value<scalar>(), "largest x(t_a) of the particles averaged (m)");
-    add("dz", po::value<scalar>(), "bin height (m); default: 20 bins");
+    addSampleWindowOptions(options,
+                           "time folders a:b to choose t_a (the first) and t_b from; default: all",
+                           "the particles averaged, at t_a");
+    options.add_options()("dz", po::value<scalar>(), "bin height (m); default: 20 bins");
     const Arguments args(
         argc, argv, "massTransport",
         "Lagrangian mean drift of the fluid particles over a whole number of wave\n"
@@ -30,15 +26,8 @@ int main(int argc, char** argv)
     {
         MassTransportOptions o;
         o.caseDir = args.caseDir();
-        const auto& v = args.options();
-        if (args.has("time"))
-        {
-            o.times = parseTimeRange(v["time"].as<std::string>());
-        }
-        o.period = args.has("T") ? v["T"].as<scalar>() : 0;
-        o.xMin = args.has("xmin") ? v["xmin"].as<scalar>() : o.xMin;
-        o.xMax = args.has("xmax") ? v["xmax"].as<scalar>() : o.xMax;
-        o.dz = args.has("dz") ? v["dz"].as<scalar>() : 0;
+        o.window = readSampleWindow(args);
+        o.dz = args.has("dz") ? args.options()["dz"].as<scalar>() : 0;
         const MassTransportProfile p = runMassTransport(o);
         std::cout << "mass transport over " << p.periods << " periods (t = " << p.ta << " to "
                   << p.tb << " s), " << p.bins.size() << " bins: " << p.output << "\n";

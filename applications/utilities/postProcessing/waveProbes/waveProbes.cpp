@@ -14,19 +14,14 @@ int main(int argc, char** argv)
     using namespace ISPH;
     namespace po = boost::program_options;
     po::options_description options("waveProbes");
+    addSampleWindowOptions(options,
+                           "window a:b (s) of steady waves; default: the second half of the record",
+                           "the gauges in the k_i fit");
     auto add = options.add_options();
-    add("time", po::value<std::string>(),
-        "window a:b (s) of steady waves; default: the second "
-        "half of the record");
     add("latestTime", "use only the latest start-time folder (the last restart)");
     add("name", po::value<std::string>(),
         "the surfaceElevation function object (its folder "
         "under postProcessing)");
-    add("T", po::value<scalar>(),
-        "wave period (s); default: constant/waveProperties, else the "
-        "median zero-crossing period");
-    add("xmin", po::value<scalar>(), "smallest gauge x in the k_i fit (m)");
-    add("xmax", po::value<scalar>(), "largest gauge x in the k_i fit (m)");
     add("zeroCrossing", "fit the zero-crossing heights (default: the first-harmonic heights)");
     add("theory", "also print the two-layer theory's k_i for the case (waveMudTheory)");
     const Arguments args(
@@ -38,16 +33,9 @@ int main(int argc, char** argv)
     {
         WaveProbesOptions o;
         o.caseDir = args.caseDir();
-        const auto& v = args.options();
-        if (args.has("time"))
-        {
-            o.window = parseTimeRange(v["time"].as<std::string>());
-        }
+        o.window = readSampleWindow(args);
         o.latestTime = args.has("latestTime");
-        o.name = args.has("name") ? v["name"].as<std::string>() : "";
-        o.period = args.has("T") ? v["T"].as<scalar>() : 0;
-        o.xMin = args.has("xmin") ? v["xmin"].as<scalar>() : o.xMin;
-        o.xMax = args.has("xmax") ? v["xmax"].as<scalar>() : o.xMax;
+        o.name = args.has("name") ? args.options()["name"].as<std::string>() : "";
         o.zeroCrossing = args.has("zeroCrossing");
         const WaveProbesResult r = runWaveProbes(o);
         if (args.has("theory"))
