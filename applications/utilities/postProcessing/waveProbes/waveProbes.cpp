@@ -40,9 +40,16 @@ int main(int argc, char** argv)
         const WaveProbesResult r = runWaveProbes(o);
         if (args.has("theory"))
         {
-            const WaveMudCase input = readWaveMudCase(o.caseDir, {{"T", r.period}});
-            const WaveNumberRoot root = dalrympleLiuWaveNumber(input.fluid, r.period);
-            std::printf("theory (Dalrymple & Liu 1978): k_i = %.4g 1/m\n", root.k.imag());
+            try
+            {
+                const WaveMudCase input = readWaveMudCase(o.caseDir, {{"T", r.period}});
+                const WaveNumberRoot root = dalrympleLiuWaveNumber(input.fluid, r.period);
+                std::printf("theory (Dalrymple & Liu 1978): k_i = %.4g 1/m\n", root.k.imag());
+            }
+            catch (const FatalError& error)
+            {
+                std::fprintf(stderr, "waveProbes: no theory for this case: %s\n", error.what());
+            }
         }
         std::printf("k_i = %.4g 1/m (+- %.2g)\n", r.fit.ki, r.fit.kiError);
     }
