@@ -149,7 +149,7 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     profile.bins.resize(nBins);
     for (std::size_t k = 0; k < nBins; ++k)
     {
-        profile.bins[k].z = zLow + (k + 0.5) * dz;
+        profile.bins[k].z = 0;
         profile.bins[k].drift.assign(phases + 1, 0);
         profile.bins[k].count.assign(phases + 1, 0);
     }
@@ -163,13 +163,21 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
             bin.drift[column] += s.drift;
             ++bin.count[column];
         }
+        bin.z += s.z;
     }
+    for (std::size_t k = 0; k < nBins; ++k)
+    {
+        DriftBin& bin = profile.bins[k];
+        bin.z = bin.count[phases] ? bin.z / bin.count[phases] : zLow + (k + 0.5) * dz;
+    }
+    const auto bound = [](scalar x) { return std::abs(x) < 1e300 ? formatScalar(x) : "any"; };
     std::ostringstream out;
     out.precision(8);
     out << "# massTransport: Lagrangian mean drift (x(t_b) - x(t_a)) / (t_b - t_a), t_a = "
         << profile.ta << " s, t_b = " << profile.tb << " s (" << profile.periods
-        << " periods of T = " << period << " s), x(t_a) in [" << options.window.xMin << ", "
-        << options.window.xMax << "] m, bins of " << dz << " m by mean elevation\n# z [m]";
+        << " periods of T = " << period << " s), x(t_a) in [" << bound(options.window.xMin) << ", "
+        << bound(options.window.xMax) << "] m, bins of " << dz << " m by mean elevation from "
+        << zLow << " m\n# z (the bin's mean elevation) [m]";
     for (const std::string& name : profile.phaseNames)
     {
         out << "  u_" << name << " [m/s]";

@@ -25,7 +25,7 @@ struct MassTransportOptions
 
 struct DriftBin
 {
-    scalar z = 0;              // bin centre (m)
+    scalar z = 0;              // mean elevation of the bin's particles; centre if empty (m)
     std::vector<scalar> drift; // per phase, then all phases (m/s); NaN for an empty bin
     std::vector<long> count;   // particles in the bin, same order
 };

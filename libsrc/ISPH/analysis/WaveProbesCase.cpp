@@ -66,24 +66,49 @@ std::string format(scalar value)
     return out.str();
 }
 
-std::string plotScript(const WaveProbesResult& r, const std::string& etaFile)
+// eta(t) of every gauge drawn about its gauge's x (a waterfall: the vertical axis is x, each
+// trace eta minus its window mean, scaled so that the largest height fills 0.8 of the smallest
+// gauge spacing), then H(x) with the fit.
+std::string plotScript(const WaveProbesResult& r)
 {
+    const std::vector<scalar>& x = r.records.x;
+    scalar spacing = 0, largest = 0;
+    for (std::size_t g = 0; g < x.size(); ++g)
+    {
+        largest = std::max(largest, r.firstHarmonic[g]);
+        for (std::size_t h = 0; h < g; ++h)
+        {
+            const scalar d = std::abs(x[g] - x[h]);
+            spacing = spacing == 0 || (d > 0 && d < spacing) ? d : spacing;
+        }
+    }
+    const scalar scale = (spacing > 0 ? 0.8 * spacing : 1.0) / std::max(largest, scalar(1e-12));
     std::ostringstream gp;
     gp << "# gnuplot script written by waveProbes; run `gnuplot waveProbes.gp` in this folder\n"
        << "set terminal pngcairo size 1000,700 noenhanced\n"
-       << "set output 'eta.png'\nset xlabel 't [s]'\nset ylabel 'eta [m]'\n"
-       << "set title 'surface elevation at the gauges'\nplot ";
-    for (std::size_t g = 0; g < r.records.x.size(); ++g)
+       << "set output 'eta.png'\nset xlabel 't [s]'\nset ylabel 'gauge x [m]'\n"
+       << "set title 'surface elevation at the gauges: x + " << format(scale)
+       << " (eta - mean), window " << format(r.t0) << " to " << format(r.t1) << " s'\n"
+       << "set arrow from " << r.t0 << ", graph 0 to " << r.t0 << ", graph 1 nohead dt 2\n"
+       << "unset key\nplot ";
+    std::vector<scalar> t, eta;
+    for (std::size_t g = 0; g < x.size(); ++g)
     {
-        gp << (g ? ", \\\n     " : "") << "'" << etaFile << "' using 1:" << g + 2
-           << " with lines title 'x = " << r.records.x[g] << " m'";
+        windowSamples(r.records, g, r.t0, r.t1, t, eta);
+        scalar mean = 0;
+        for (const scalar e : eta)
+        {
+            mean += e / static_cast<scalar>(eta.size());
+        }
+        gp << (g ? ", \\\n     " : "") << "'eta.dat' using 1:(" << x[g] << " + " << format(scale)
+           << " * ($" << g + 2 << " - " << format(mean) << ")) with lines lw 1";
     }
-    gp << "\nset output 'waveHeight.png'\nset xlabel 'x [m]'\nset ylabel 'H [m]'\n"
-       << "set title 'wave height envelope'\n"
-       << "plot 'waveHeights.dat' using 1:" << 3 << " with points pt 7 title 'first harmonic', \\\n"
+    gp << "\nunset arrow\nset key top right\nset output 'waveHeight.png'\nset xlabel 'x [m]'\n"
+       << "set ylabel 'H [m]'\nset title 'wave height envelope'\n"
+       << "plot 'waveHeights.dat' using 1:3 with points pt 7 title 'first harmonic', \\\n"
        << "     'waveHeights.dat' using 1:2 with points pt 6 title 'zero crossing', \\\n"
-       << "     'decayFit.dat' using 1:2 with lines title 'H0 exp(-k_i x), k_i = "
-       << format(r.fit.ki) << " +- " << format(r.fit.kiError) << " 1/m'\n";
+       << "     'decayFit.dat' using 1:2 with lines title sprintf('H0 exp(-k_i x), k_i = %.4g "
+       << "+- %.2g 1/m', " << r.fit.ki << ", " << r.fit.kiError << ")\n";
     return gp.str();
 }
 
@@ -181,11 +206,27 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
     }
     writeTextAtomically(r.outputDir + "/decayFit.dat", fit.str());
 
-    const std::string etaFile =
-        fs::relative(fs::path(r.sourceDir) / starts.back().name / "surfaceElevation.dat",
-                     r.outputDir)
-            .string();
-    r.plotted = plotWithGnuplot(r.outputDir, "waveProbes.gp", plotScript(r, etaFile));
+    // The joined records (all start-time folders), for the plot and for scripts.
+    std::ostringstream etaText;
+    etaText.precision(10);
+    etaText << "# waveProbes: surface elevation of " << r.sourceDir
+            << ", start-time folders joined\n# time [s]";
+    for (const scalar xg : r.records.x)
+    {
+        etaText << "  eta(x=" << xg << ") [m]";
+    }
+    etaText << '\n';
+    for (std::size_t i = 0; i < r.records.time.size(); ++i)
+    {
+        etaText << r.records.time[i];
+        for (std::size_t g = 0; g < r.records.x.size(); ++g)
+        {
+            etaText << ' ' << r.records.eta[g][i];
+        }
+        etaText << '\n';
+    }
+    writeTextAtomically(r.outputDir + "/eta.dat", etaText.str());
+    r.plotted = plotWithGnuplot(r.outputDir, "waveProbes.gp", plotScript(r));
     return r;
 }
 

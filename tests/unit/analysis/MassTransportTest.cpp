@@ -80,12 +80,13 @@ TEST(MassTransport, RecoversKnownDriftProfile)
     EXPECT_NEAR(p.ta, 0, 1e-12);
     EXPECT_NEAR(p.tb, 3, 1e-12);
     ASSERT_EQ(p.bins.size(), 15u);
+    EXPECT_NEAR(p.bins[0].z, 0.01, 1e-12);
     ASSERT_EQ(p.phaseNames.size(), 2u);
     for (const DriftBin& bin : p.bins)
     {
-        // Two rows of 20 particles (x0 from 0.105 to 0.295 m) per bin, at z0 = bin.z -/+ 0.005
-        // with 0.005 m the lower, so their mean z0 is bin.z - 0.005; one phase per bin.
-        const scalar expected = drift(bin.z - 0.005);
+        // Two rows of 20 particles (x0 from 0.105 to 0.295 m) per bin, at its lower edge and
+        // 0.01 m above: bin.z is their mean elevation; one phase per bin.
+        const scalar expected = drift(bin.z);
         EXPECT_EQ(bin.count[2], 40);
         EXPECT_NEAR(bin.drift[2], expected, 1e-9) << "z = " << bin.z;
         const std::size_t phase = bin.z < 0.1 ? 1 : 0;
