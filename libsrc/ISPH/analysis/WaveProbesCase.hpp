@@ -1,0 +1,42 @@
+#pragma once
+// The waveProbes post-processor on a case: finds the surfaceElevation records, measures the
+// wave heights at each gauge over a window, fits k_i (analysis/WaveProbes.hpp) and writes
+// postProcessing/waveProbes/{waveHeights.dat, decayFit.dat, waveProbes.gp} (and the PNGs with
+// gnuplot).
+
+#include "ISPH/analysis/SampleWindow.hpp"
+#include "ISPH/analysis/WaveProbes.hpp"
+
+#include <string>
+
+namespace ISPH
+{
+
+struct WaveProbesOptions
+{
+    std::string caseDir = ".";
+    std::string name;          // function object; empty: the one surfaceElevation in the case
+    SampleWindow window;       // times unbounded: the second half of the record; period 0:
+                               // waveProperties' T, else the zero-crossing estimate; the x
+                               // window selects the gauges of the k_i fit
+    bool latestTime = false;   // only the latest start-time folder (the last restart)
+    bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic
+};
+
+struct WaveProbesResult
+{
+    GaugeRecords records;
+    std::string sourceDir; // postProcessing/<name>
+    scalar t0 = 0, t1 = 0, period = 0;
+    std::vector<ZeroCrossingWaves> zeroCrossing;
+    std::vector<scalar> firstHarmonic;
+    DecayFit fit;
+    std::string outputDir;
+    bool plotted = false;
+};
+
+/// Throws FatalError with a message that says what is missing (no postProcessing, no
+/// surfaceElevation function object, several without -name, an empty window).
+WaveProbesResult runWaveProbes(const WaveProbesOptions& options);
+
+} // namespace ISPH
