@@ -1,4 +1,5 @@
 #include "ISPH/solver/IsphSolver.hpp"
+#include "ISPH/waves/WaveModels.hpp"
 
 #include "ISPH/boundaries/BoundaryPressure.hpp"
 #include "ISPH/boundaries/Periodicity.hpp"
@@ -246,6 +247,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         rheology_ = rheology.get();
         models_->add(std::move(rheology));
     }
+    // constant/waveProperties: the piston wave maker and the absorber (waves/WaveModels.hpp).
+    addWaveModels(runCase, particles_, mag(g_), *models_, log_, std::cerr);
     functions_ = std::make_unique<FunctionObjectList>(runCase, phases_, discretisation_, time_);
     if (interfaceColour_)
     {
