@@ -47,22 +47,22 @@ PaddleTimeSeries PaddleTimeSeries::fromText(const std::string& text, const std::
         if (!(values >> t >> x) || (values >> extra) || !std::isfinite(t) || !std::isfinite(x))
         {
             throw FatalError(name + ":" + std::to_string(number) +
-                             ": expected two numbers 'time displacement', found '" + content +
-                             "'");
+                             ": expected two numbers 'time displacement', found '" + content + "'");
         }
         if (!series.time_.empty() && !(t > series.time_.back()))
         {
             throw FatalError(name + ":" + std::to_string(number) + ": time " + formatScalar(t) +
-                             " does not increase (previous " +
-                             formatScalar(series.time_.back()) + ")");
+                             " does not increase (previous " + formatScalar(series.time_.back()) +
+                             ")");
         }
         series.time_.push_back(t);
         series.displacement_.push_back(x);
     }
     if (series.time_.size() < 2)
     {
-        throw FatalError(name + ": a paddle time series needs at least two rows 'time "
-                                "displacement', found " +
+        throw FatalError(name +
+                         ": a paddle time series needs at least two rows 'time "
+                         "displacement', found " +
                          std::to_string(series.time_.size()));
     }
     return series;
@@ -160,7 +160,8 @@ PistonWaveMaker::PistonWaveMaker(const Dictionary& dict, const ParticleSet& part
     {
         type_ = Type::timeSeries;
         file_ = dict.get<word>("file");
-        const std::string path = (!file_.empty() && file_[0] == '/') ? file_ : caseDir + "/" + file_;
+        const std::string path =
+            (!file_.empty() && file_[0] == '/') ? file_ : caseDir + "/" + file_;
         try
         {
             series_ = PaddleTimeSeries(path);
@@ -217,14 +218,13 @@ std::string PistonWaveMaker::summary() const
     case Type::regular:
         out << "regular, H = " << height_ << " m, period " << period_ << " s, depth " << depth_
             << " m, k = " << waveNumber_ << " rad/m, L = " << 2 * pi / waveNumber_
-            << " m, H/S = " << pistonHeightToStroke(waveNumber_, depth_) << ", stroke "
-            << stroke_ << " m, ramp " << rampPeriods_ << " periods (" << rampPeriods_ * period_
-            << " s)";
+            << " m, H/S = " << pistonHeightToStroke(waveNumber_, depth_) << ", stroke " << stroke_
+            << " m, ramp " << rampPeriods_ << " periods (" << rampPeriods_ * period_ << " s)";
         break;
     case Type::solitary:
-        out << "solitary (Goring), a = " << amplitude_ << " m, depth " << depth_ << " m, c = "
-            << celerity_ << " m/s, stroke " << stroke_ << " m, paddle fastest at t = " << t0_
-            << " s, no ramp";
+        out << "solitary (Goring), a = " << amplitude_ << " m, depth " << depth_
+            << " m, c = " << celerity_ << " m/s, stroke " << stroke_
+            << " m, paddle fastest at t = " << t0_ << " s, no ramp";
         break;
     case Type::timeSeries:
         out << "timeSeries '" << file_ << "', " << series_.size() << " rows over "
@@ -239,8 +239,7 @@ void PistonWaveMaker::moveBoundaries(StepContext& step)
 {
     // The mean paddle velocity over the step: the predictor's r* = r^n + dt u puts the paddle
     // at X(t + dt) (to rounding), and the Neumann condition of the PPE takes u as the wall's.
-    const scalar velocity =
-        (displacement(step.time + step.dt) - displacement(step.time)) / step.dt;
+    const scalar velocity = (displacement(step.time + step.dt) - displacement(step.time)) / step.dt;
     ParticleSet& particles = step.particles;
     const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)

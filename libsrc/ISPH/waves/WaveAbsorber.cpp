@@ -11,8 +11,7 @@ namespace ISPH
 {
 
 WaveAbsorber::WaveAbsorber(scalar start, scalar end, scalar strength)
-    : ParticleModel("absorber", correctVelocityHook), start_(start), end_(end),
-      strength_(strength)
+    : ParticleModel("absorber", correctVelocityHook), start_(start), end_(end), strength_(strength)
 {
     if (!(end_ > start_))
     {
@@ -21,8 +20,7 @@ WaveAbsorber::WaveAbsorber(scalar start, scalar end, scalar strength)
     }
     if (!(strength_ >= 0))
     {
-        throw FatalError("absorber: strength must not be negative, got " +
-                         formatScalar(strength_));
+        throw FatalError("absorber: strength must not be negative, got " + formatScalar(strength_));
     }
 }
 
@@ -40,8 +38,8 @@ WaveAbsorber::Zone readZone(const Dictionary& dict)
     const scalar strength = dict.get<scalar>("strength");
     if (!(end > start))
     {
-        dict.error("end", "must lie beyond start " + formatScalar(start) + ", got " +
-                              formatScalar(end));
+        dict.error("end",
+                   "must lie beyond start " + formatScalar(start) + ", got " + formatScalar(end));
     }
     if (!(strength >= 0))
     {
@@ -53,9 +51,7 @@ WaveAbsorber::Zone readZone(const Dictionary& dict)
 
 WaveAbsorber::WaveAbsorber(const Dictionary& dict) : WaveAbsorber(readZone(dict)) {}
 
-WaveAbsorber::WaveAbsorber(const Zone& zone) : WaveAbsorber(zone.start, zone.end, zone.strength)
-{
-}
+WaveAbsorber::WaveAbsorber(const Zone& zone) : WaveAbsorber(zone.start, zone.end, zone.strength) {}
 
 scalar WaveAbsorber::rate(scalar x) const
 {

@@ -3,9 +3,9 @@
 // (shared/reference/verification.md), the ramp, Goring's solitary paddle, the time series and
 // its errors, the moving patch, and the absorber acting only in its zone.
 
+#include "ISPH/case/Domain.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
-#include "ISPH/case/Domain.hpp"
 #include "ISPH/theory/SolitaryWave.hpp"
 #include "ISPH/waves/PistonWaveMaker.hpp"
 #include "ISPH/waves/WaveAbsorber.hpp"
@@ -32,9 +32,9 @@ ParticleSet flume()
     particles.patchNames = {"paddle", "flume"};
     particles.push(0.1, 0.1, ParticleKind::fluid, 0, 1, 1000);
     particles.push(9.5, 0.1, ParticleKind::fluid, 0, 1, 1000);
-    for (const auto& [x, z, kind, patch] :
-         {std::tuple{-0.005, 0.1, ParticleKind::wall, 0}, {-0.015, 0.1, ParticleKind::dummy, 0},
-          {5.0, -0.005, ParticleKind::wall, 1}})
+    for (const auto& [x, z, kind, patch] : {std::tuple{-0.005, 0.1, ParticleKind::wall, 0},
+                                            {-0.015, 0.1, ParticleKind::dummy, 0},
+                                            {5.0, -0.005, ParticleKind::wall, 1}})
     {
         particles.push(x, z, kind, 0, 1, 1000);
         particles.patch.back() = patch;
@@ -59,8 +59,11 @@ std::string regular(scalar T, scalar d, const std::string& extra = "")
 TEST(PistonWaveMaker, StrokeFromBieselsTransferFunction)
 {
     // verification.md: (T, h, H/S).
-    for (const auto& [T, d, ratio] : {std::tuple{0.8, 0.2, 1.3312}, {0.87, 0.2, 1.2026},
-                                      {1.0, 0.2, 1.0151}, {1.1, 0.2, 0.9055}, {1.0, 0.3, 1.2989}})
+    for (const auto& [T, d, ratio] : {std::tuple{0.8, 0.2, 1.3312},
+                                      {0.87, 0.2, 1.2026},
+                                      {1.0, 0.2, 1.0151},
+                                      {1.1, 0.2, 0.9055},
+                                      {1.0, 0.3, 1.2989}})
     {
         const PistonWaveMaker m = maker(regular(T, d));
         EXPECT_NEAR(0.04 / m.stroke(), ratio, 1e-4) << "T = " << T << ", h = " << d;
@@ -167,8 +170,7 @@ TEST(PistonWaveMaker, TimeSeriesErrorsNameTheFileAndLine)
     };
     EXPECT_NE(message("0 0\n1 0.1\n1 0.2\n").find("paddle.dat:3: time 1 does not increase"),
               std::string::npos);
-    EXPECT_NE(message("0 0\n1 x\n").find("paddle.dat:2: expected two numbers"),
-              std::string::npos);
+    EXPECT_NE(message("0 0\n1 x\n").find("paddle.dat:2: expected two numbers"), std::string::npos);
     EXPECT_NE(message("0 0 5\n1 0\n").find("paddle.dat:1: expected two numbers"),
               std::string::npos);
     EXPECT_NE(message("# only\n0 0\n").find("at least two rows"), std::string::npos);
@@ -230,8 +232,8 @@ TEST(PistonWaveMaker, MovesOnlyItsPatchAtTheMeanVelocityOfTheStep)
     const PistonWaveMaker m = maker(regular(0.87, 0.2, "rampPeriods 0;"));
     const scalar t = 0.1, dt = 2e-3;
     StepContext step{s.list, s.particles, s.fields, t, dt};
-    PistonWaveMaker(Dictionary::readString(regular(0.87, 0.2, "rampPeriods 0;"), "w"),
-                    s.particles, g, ".")
+    PistonWaveMaker(Dictionary::readString(regular(0.87, 0.2, "rampPeriods 0;"), "w"), s.particles,
+                    g, ".")
         .moveBoundaries(step);
     const scalar expected = (m.displacement(t + dt) - m.displacement(t)) / dt;
     EXPECT_DOUBLE_EQ(s.particles.u[2], expected);
@@ -267,7 +269,7 @@ TEST(WaveAbsorber, DampsOnlyInsideItsZone)
     const ParticleSet& p = s.particles;
     EXPECT_EQ(p.u[0], 0.2); // x = 0.1
     EXPECT_EQ(p.w[0], -0.1);
-    EXPECT_EQ(p.u[5], 0.2); // x = 8, the zone's start
+    EXPECT_EQ(p.u[5], 0.2);                                           // x = 8, the zone's start
     EXPECT_DOUBLE_EQ(p.u[1], 0.2 * std::exp(-20 * 0.75 * 0.75 * dt)); // x = 9.5
     EXPECT_DOUBLE_EQ(p.w[1], -0.1 * std::exp(-20 * 0.75 * 0.75 * dt));
     EXPECT_DOUBLE_EQ(p.u[6], 0.2 * std::exp(-20 * dt)); // beyond the end: full strength
