@@ -88,6 +88,7 @@ print(f"linear theory: T = {T} s, d = {d} m, H = {H} m: k = {k:.4f} rad/m, L = {
       f"c = {c:.4f} m/s, c_g = {cg:.4f} m/s")
 print("gauge x [m]  window [s]      waves  H_zc [m]  H_zc/H  H_1 [m]  H_1/H")
 phases = {}
+heights = []
 for j, x in enumerate(xs):
     w = window(x)
     if not w:
@@ -97,7 +98,21 @@ for j, x in enumerate(xs):
     Hzc, n = zeroCrossingHeight(data)
     H1, phase = harmonic(data, *w)
     phases[x] = phase
+    if x >= 3 * d:  # beyond the paddle's evanescent modes
+        heights.append((x, H1))
     print(f"{x:10g}  {w[0]:6.2f}-{w[1]:6.2f}  {n:5d}  {Hzc:.5f}   {Hzc / H:.3f}  {H1:.5f}  {H1 / H:.3f}")
+
+# Damping: least-squares ln H_1 = ln H_0 - k_i x over the gauges 3 depths or more from the
+# paddle; H_0 is the height the fit puts at the paddle.
+if len(heights) >= 2:
+    n = len(heights)
+    mx = sum(x for x, _ in heights) / n
+    my = sum(math.log(h) for _, h in heights) / n
+    slope = sum((x - mx) * (math.log(h) - my) for x, h in heights) / sum(
+        (x - mx) ** 2 for x, _ in heights)
+    H0 = math.exp(my - slope * mx)
+    print(f"damping fit over x = {heights[0][0]:g}-{heights[-1][0]:g} m: k_i = {-slope:.4f} 1/m, "
+          f"H_0 = {H0:.5f} m = {H0 / H:.3f} H")
 
 # Wavelength from the phase differences, each pair over the later gauge's window.
 def pairPhase(x1, x2):
