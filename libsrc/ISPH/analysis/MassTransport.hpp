@@ -19,7 +19,7 @@ struct MassTransportOptions
 {
     std::string caseDir = ".";
     SampleWindow window; // time folders to choose t_a and t_b from (default: all); period 0:
-                         // waveProperties' T; the window of x(t_a)
+                         // waveProperties' waveMaker { period }; the window of x(t_a)
     scalar dz = 0;       // bin height; 0: 20 bins over the particles' elevations
 };
 

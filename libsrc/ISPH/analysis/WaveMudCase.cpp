@@ -58,21 +58,14 @@ scalar layerDepth(const Dictionary& fluid, const word& phase)
     return top - bottom;
 }
 
-// T at the top level of waveProperties or in one of its sub-dictionaries.
+// The period of the wave maker: waveMaker { period ...; } (waves/WaveModels).
 scalar wavePeriod(const Dictionary& waves)
 {
-    if (waves.found("T"))
+    if (waves.isDict("waveMaker") && waves.subDict("waveMaker").found("period"))
     {
-        return waves.get<scalar>("T");
+        return waves.subDict("waveMaker").get<scalar>("period");
     }
-    for (const std::string& name : waves.toc())
-    {
-        if (waves.isDict(name) && waves.subDict(name).found("T"))
-        {
-            return waves.subDict(name).get<scalar>("T");
-        }
-    }
-    throw FatalError(waves.file() + ": no wave period T (give -T instead)");
+    throw FatalError(waves.file() + ": no waveMaker { period } (give -T instead)");
 }
 
 } // namespace

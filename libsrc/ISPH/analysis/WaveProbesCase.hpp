@@ -17,7 +17,7 @@ struct WaveProbesOptions
     std::string caseDir = ".";
     std::string name;          // function object; empty: the one surfaceElevation in the case
     SampleWindow window;       // times unbounded: the second half of the record; period 0:
-                               // waveProperties' T, else the zero-crossing estimate; the x
+                               // waveProperties' waveMaker { period }, else the zero-crossing estimate; the x
                                // window selects the gauges of the k_i fit
     bool latestTime = false;   // only the latest start-time folder (the last restart)
     bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic

@@ -32,7 +32,7 @@ fs::path writeCase(const std::string& name, bool withWaves)
     if (withWaves)
     {
         std::ofstream(dir / "constant/waveProperties")
-            << "waveMaker { patch paddle; type regular; H 0.02; T 1.0; d 0.3; }\n";
+            << "waveMaker { patch paddle; type regular; height 0.02; period 1.0; depth 0.3; }\n";
     }
     return dir;
 }
