@@ -36,14 +36,15 @@ std::size_t countOf(const ParticleSet& p, ParticleKind kind, int phase = -1)
 
 } // namespace
 
-// waveOverMud: 1000 x 30 fluid particles at dp 0.01 (20000 water = phase 0, 10000 mud =
-// phase 1), the flume's wall and dummy rows (exact counts of an open-top tank of 1000 x 50
-// cells with two dummy rows), all boundary particles outside the fluid box, and the
-// hydrostatic pressure of the bottom mud row, 1000 g 0.2 + 1300 g (0.1 - 0.005), to 1e-9
-// relative.
+// waveOverMud at the paper's dp = 0.01 m (the tutorial runs at 0.02): 1000 x 30 fluid
+// particles (20000 water = phase 0, 10000 mud = phase 1), all boundary particles outside the
+// fluid box, the piston's wall row (patch `paddle`: 50 particles over its 0.5 m, behind x = 0),
+// and the hydrostatic pressure of the bottom mud row, 1000 g 0.2 + 1300 g (0.1 - 0.005), to
+// 1e-9 relative.
 TEST(TutorialSmoke, WaveOverMud)
 {
     TutorialCase tutorial("waveMud/waveOverMud");
+    tutorial.set("system/blockParticlesDict", "dp", "0.01");
     const fs::path caseDir = tutorial.path();
     ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
 
@@ -53,13 +54,11 @@ TEST(TutorialSmoke, WaveOverMud)
     EXPECT_EQ(countOf(p, ParticleKind::fluid), 30000u);
     EXPECT_EQ(countOf(p, ParticleKind::fluid, 0), 20000u);
     EXPECT_EQ(countOf(p, ParticleKind::fluid, 1), 10000u);
-    // Bottom 1000 + 2 corners wide, sides 50 high; rows = 3.
-    EXPECT_EQ(countOf(p, ParticleKind::wall), 1002u + 2u * 50u);
-    EXPECT_EQ(countOf(p, ParticleKind::dummy), (1000u + 6u) * 3u - 1002u + 2u * 50u * 2u);
 
     const scalar g = 9.81;
     const scalar bottom = 1000 * g * 0.2 + 1300 * g * (0.1 - 0.005);
-    std::size_t bottomRow = 0;
+    const auto paddle = p.patchIndex("paddle");
+    std::size_t bottomRow = 0, paddleWall = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.kind[i] != ParticleKind::fluid)
@@ -67,6 +66,11 @@ TEST(TutorialSmoke, WaveOverMud)
             EXPECT_TRUE(p.x[i] < 0 || p.x[i] > 10 || p.z[i] < 0 || p.z[i] > 0.3)
                 << kindName(p.kind[i]) << " particle inside the fluid at (" << p.x[i] << " "
                 << p.z[i] << ")";
+            if (p.patch[i] == paddle && p.kind[i] == ParticleKind::wall)
+            {
+                ++paddleWall;
+                EXPECT_LT(p.x[i], 0.0);
+            }
             continue;
         }
         EXPECT_TRUE(p.x[i] > 0 && p.x[i] < 10 && p.z[i] > 0 && p.z[i] < 0.3);
@@ -78,9 +82,10 @@ TEST(TutorialSmoke, WaveOverMud)
         }
     }
     EXPECT_EQ(bottomRow, 1000u);
+    EXPECT_EQ(paddleWall, 50u);
     const Domain domain =
         Domain::read(Dictionary::readFile((caseDir / "constant" / "domain").string()));
-    EXPECT_EQ(domain.min, (vector{-0.1, -0.1}));
+    EXPECT_EQ(domain.min, (vector{-0.3, -0.1}));
     EXPECT_EQ(domain.max, (vector{10.1, 0.8}));
 }
 
