@@ -2,6 +2,7 @@
 // below the surface) and follows a sloping surface; its file names the gauges.
 
 #include "ISPH/functionObjects/SurfaceElevation.hpp"
+#include "ISPH/functionObjects/Probes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -90,4 +91,43 @@ TEST(SurfaceElevation, ReadsFlatAndSlopingSurfaces)
     std::getline(in, line);
     EXPECT_NE(columns.find("eta(x=0.5) [m]"), std::string::npos) << columns;
     EXPECT_EQ(line.substr(0, 4), "0.5 ");
+}
+
+// probes: in a 1 m x 0.3 m block with u = 0.1 + 0.2 x, w = -0.05 z m/s and the hydrostatic
+// p = 1000 g (0.3 - z), the Shepard interpolation at points off the lattice, more than a
+// support from the block's edges, reads each field to 1e-3 of its size there (a linear field
+// is exact where the points' kernel moments vanish; off the lattice they nearly do); a point
+// in the air reads NaN. The file names each point's columns.
+TEST(Probes, ReadLinearFieldsAndNaNInTheAir)
+{
+    GaugeCase setup;
+    const Case runCase(setup.dir.string());
+    const word name = "probes";
+    const Dictionary dict =
+        Dictionary::readString("type probes; points ((0.503 0.117) (0.2 0.05) (0.5 0.5));",
+                               "system/controlDict/functions/probes");
+    Probes probes({name, dict, runCase, setup.phases, setup.discretisation, 0.0});
+    ParticleSet particles = setup.water([](scalar) { return 0.3; });
+    const scalar g = 9.81;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.u[i] = 0.1 + 0.2 * particles.x[i];
+        particles.w[i] = -0.05 * particles.z[i];
+        particles.p[i] = 1000 * g * (0.3 - particles.z[i]);
+    }
+    for (const vector r : {vector{0.503, 0.117}, vector{0.2, 0.05}})
+    {
+        const Probes::Sample s = probes.sample(particles, r);
+        EXPECT_NEAR(s.u, 0.1 + 0.2 * r.x, 1e-3 * (0.1 + 0.2 * r.x)) << r.x;
+        EXPECT_NEAR(s.w, -0.05 * r.z, 1e-3 * 0.05 * r.z) << r.x;
+        EXPECT_NEAR(s.p, 1000 * g * (0.3 - r.z), 1e-3 * 1000 * g * (0.3 - r.z)) << r.x;
+    }
+    EXPECT_TRUE(std::isnan(probes.sample(particles, {0.5, 0.5}).p));
+    probes.write();
+    std::ifstream in(setup.dir / "postProcessing/probes/0/probes.dat");
+    std::string header, columns;
+    std::getline(in, header);
+    std::getline(in, columns);
+    EXPECT_NE(columns.find("U_x(0.503 0.117) [m/s]"), std::string::npos) << columns;
+    EXPECT_NE(columns.find("p(0.5 0.5) [Pa]"), std::string::npos) << columns;
 }
