@@ -71,7 +71,7 @@ void StillStateErrors::selectRows(const FlowState& state)
         }
         if (z < bottom + 0.5 * dp_)
         {
-            bed_[particles.id[i]] = true;
+            bed_.insert(particles.id[i]);
             lowerPhase_ = particles.phase[i];
         }
     }

@@ -21,6 +21,7 @@
 #include "ISPH/functionObjects/FunctionObject.hpp"
 
 #include <unordered_map>
+#include <unordered_set>
 
 namespace ISPH
 {
@@ -45,7 +46,7 @@ private:
 
     scalar surfaceLevel_, interfaceLevel_, dp_;
     std::unordered_map<label, scalar> surfaceStill_, interfaceStill_;
-    std::unordered_map<label, bool> bed_; // the bottom row
+    std::unordered_set<label> bed_; // the bottom row
     std::size_t upperPhase_ = 0, lowerPhase_ = 0;
     bool selected_ = false;
     std::ofstream& file_;

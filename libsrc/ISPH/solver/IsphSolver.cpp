@@ -663,22 +663,20 @@ void IsphSolver::write()
 
 void IsphSolver::run(long stepLimit)
 {
-    stopRequested = false;
-    auto previousInt = std::signal(SIGINT, onSignal);
-    auto previousTerm = std::signal(SIGTERM, onSignal);
     const TimeControl& control = case_.time();
     const scalar endTime = control.endTime;
     WriteSchedule schedule(control, time_);
     const scalar eps = schedule.tolerance();
-    const long lastStep = stepLimit > 0 ? stepIndex_ + stepLimit : -1;
     if (time_ >= endTime - eps)
     {
         log_ << "endTime " << endTime << " already reached (the run starts from time " << time_
              << "): nothing to do; raise endTime in system/controlDict to continue\n";
-        std::signal(SIGINT, previousInt);
-        std::signal(SIGTERM, previousTerm);
         return;
     }
+    stopRequested = false;
+    auto previousInt = std::signal(SIGINT, onSignal);
+    auto previousTerm = std::signal(SIGTERM, onSignal);
+    const long lastStep = stepLimit > 0 ? stepIndex_ + stepLimit : -1;
     while (time_ < endTime - eps)
     {
         scalar dt = std::min(nextDeltaT(), endTime - time_);

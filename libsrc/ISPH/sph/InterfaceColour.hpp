@@ -49,8 +49,8 @@ inline scalar interfaceDistanceRatio(const ParticleSet& particles, const Particl
     }
     const scalar fromI = fields.colour[i] - 0.5; // > 0 when i is in fluid A
     const scalar toJ = 0.5 - fields.colour[j];   // > 0 when j is in fluid B
-    const bool sidesA = particles.phase[i] == 0;
-    const bool onSides = sidesA ? (fromI > 0 && toJ > 0) : (fromI < 0 && toJ < 0);
+    const bool iInA = particles.phase[i] == 0;
+    const bool onSides = iInA ? (fromI > 0 && toJ > 0) : (fromI < 0 && toJ < 0);
     return onSides ? fromI / toJ : 1.0;
 }
 
