@@ -4,7 +4,9 @@
 #include "ISPH/analysis/WaveMudCase.hpp"
 #include "ISPH/case/TimeFolders.hpp"
 #include "ISPH/core/Error.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/io/AtomicFile.hpp"
+#include "ISPH/theory/LinearWaves.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -110,6 +112,86 @@ std::string plotScript(const WaveProbesResult& r)
        << "     'decayFit.dat' using 1:2 with lines title sprintf('H0 exp(-k_i x), k_i = %.4g "
        << "+- %.2g 1/m', " << r.fit.ki << ", " << r.fit.kiError << ")\n";
     return gp.str();
+}
+
+// The still-water depth for the separation's wave number: waveMaker { depth } of
+// constant/waveProperties, and |g| of constant/g (9.81 without it).
+void readDepthAndGravity(const std::string& caseDir, scalar& depth, scalar& g)
+{
+    const fs::path waves = fs::path(caseDir) / "constant/waveProperties";
+    if (!(depth > 0))
+    {
+        if (!fs::exists(waves))
+        {
+            throw FatalError("reflection: no " + waves.string() + " for the depth: give -depth");
+        }
+        const Dictionary dict = Dictionary::readFile(waves.string());
+        if (!(dict.isDict("waveMaker") && dict.subDict("waveMaker").found("depth")))
+        {
+            throw FatalError("reflection: " + waves.string() +
+                             " has no waveMaker { depth }: give -depth");
+        }
+        depth = dict.subDict("waveMaker").get<scalar>("depth");
+    }
+    g = 9.81;
+    const fs::path gPath = fs::path(caseDir) / "constant/g";
+    if (fs::exists(gPath))
+    {
+        const vector gv = Dictionary::readFile(gPath.string()).get<vector>("value");
+        g = std::sqrt(gv.x * gv.x + gv.z * gv.z);
+    }
+}
+
+// The separation at the recorded gauges nearest the requested x (within 1e-6 m), over the window.
+void separateWaves(const WaveProbesOptions& options, WaveProbesResult& r)
+{
+    std::vector<scalar> xs;
+    std::vector<std::complex<scalar>> Z;
+    std::vector<scalar> t, eta;
+    for (const scalar xr : options.reflectionGauges)
+    {
+        std::size_t found = r.records.x.size();
+        for (std::size_t g = 0; g < r.records.x.size(); ++g)
+        {
+            if (std::abs(r.records.x[g] - xr) <= 1e-6)
+            {
+                found = g;
+            }
+        }
+        if (found == r.records.x.size())
+        {
+            std::string listed;
+            for (const scalar xg : r.records.x)
+            {
+                listed += (listed.empty() ? "" : " ") + format(xg);
+            }
+            throw FatalError("reflection: no gauge at x = " + format(xr) + " m in " + r.sourceDir +
+                             " (gauges: " + listed + ")");
+        }
+        windowSamples(r.records, found, r.t0, r.t1, t, eta);
+        xs.push_back(r.records.x[found]);
+        Z.push_back(firstHarmonicAmplitude(t, eta, 2 * pi / r.period));
+    }
+    scalar depth = options.depth, g = 9.81;
+    readDepthAndGravity(options.caseDir, depth, g);
+    r.separation = separateIncidentReflected(xs, Z, waveNumber(2 * pi / r.period, depth, g));
+    r.reflection = true;
+
+    std::ostringstream out;
+    out.precision(8);
+    out << "# waveProbes: incident and reflected waves at the gauges x =";
+    for (const scalar x : xs)
+    {
+        out << ' ' << x;
+    }
+    out << " m, window t = [" << r.t0 << ", " << r.t1 << "] s, T = " << r.period << " s, depth "
+        << depth << " m (" << (xs.size() == 2 ? "Goda & Suzuki 1976" : "Mansard & Funke 1980")
+        << ")\n"
+        << "# k [rad/m]  H_I [m]  H_R [m]  K_r [-]  residual [m]  conditioning [-]\n"
+        << r.separation.k << ' ' << r.separation.incidentHeight << ' '
+        << r.separation.reflectedHeight << ' ' << r.separation.Kr << ' ' << r.separation.residual
+        << ' ' << r.separation.conditioning << '\n';
+    writeTextAtomically(r.outputDir + "/reflection.dat", out.str());
 }
 
 } // namespace
@@ -226,6 +308,10 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
         etaText << '\n';
     }
     writeTextAtomically(r.outputDir + "/eta.dat", etaText.str());
+    if (!options.reflectionGauges.empty())
+    {
+        separateWaves(options, r);
+    }
     r.plotted = plotWithGnuplot(r.outputDir, "waveProbes.gp", plotScript(r));
     return r;
 }
