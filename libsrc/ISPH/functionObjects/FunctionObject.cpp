@@ -26,6 +26,15 @@ std::unique_ptr<FunctionObject> FunctionObject::New(const FunctionObjectSetup& s
         type, entry->file + ":" + std::to_string(entry->line) + ": keyword 'type'", setup);
 }
 
+void FunctionObject::setExecuteInterval(int steps)
+{
+    if (steps < 1)
+    {
+        throw FatalError("function object '" + name_ + "': the interval must be at least 1 step");
+    }
+    executeInterval_ = steps;
+}
+
 void FunctionObject::write()
 {
     for (auto& file : files_)

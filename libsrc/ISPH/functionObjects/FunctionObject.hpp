@@ -65,6 +65,10 @@ public:
     virtual void write();
 
 protected:
+    /// Replaces executeInterval (for a function object that reads its interval under another
+    /// keyword). Throws FatalError for an interval < 1.
+    void setExecuteInterval(int steps);
+
     /// Opens postProcessing/<name>/<startTime>/<fileName> (replacing a file of the same
     /// name) and writes the header: a comment line per entry of `header`.
     std::ofstream& openFile(const std::string& fileName, const std::vector<std::string>& header);
