@@ -4,6 +4,7 @@
 
 #include "TutorialCase.hpp"
 
+#include "ISPH/analysis/ParticleTracksRecord.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 using ISPH::testing::TutorialCase;
@@ -79,6 +81,62 @@ TEST(FunctionObjects, PhaseTotalsRecordsAndRestartsInANewStartTimeFolder)
             EXPECT_LT(row[4], 1e-6 * row[5]);
         }
     }
+}
+
+// particleTracks in a run of the hydrostatic tank (1e-3 s steps): records every 25 steps, the
+// restart's in the folder of its start time; the record at 0.1 s holds every fluid particle at
+// the position particles.vtp of that time holds; massTransport reads the record.
+TEST(FunctionObjects, ParticleTracksRecordsTheRunAndRestarts)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    tutorial.set("system/controlDict", "endTime", "0.05");
+    tutorial.set("system/controlDict", "writeInterval", "0.05");
+    {
+        std::string control = tutorial.text("system/controlDict");
+        const std::size_t open = control.find('{', control.find("\nfunctions"));
+        ASSERT_NE(open, std::string::npos);
+        control.insert(open + 1,
+                       "\n    tracks { type particleTracks; phase water; writeInterval 25; }\n");
+        std::ofstream(tutorial.path("system/controlDict")) << control;
+    }
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    tutorial.set("system/controlDict", "endTime", "0.1");
+    std::rename(tutorial.path("log.ispHMudFoam").c_str(), tutorial.path("log.first").c_str());
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+
+    EXPECT_NE(tutorial.text("postProcessing/tracks/0/particleTracks.dat").find("0 = water"),
+              std::string::npos);
+    EXPECT_NE(tutorial.text("postProcessing/tracks/0.05/particleTracks.dat").find("# time [s]"),
+              std::string::npos);
+    const ISPH::ParticleTracksRecord record(ISPH::findParticleTracks(tutorial.path()));
+    ASSERT_EQ(record.times().size(), 4u); // steps 25, 50 and, restarted, 75, 100
+    EXPECT_NEAR(record.times()[0], 0.025, 1e-9);
+    EXPECT_NEAR(record.times()[3], 0.1, 1e-9);
+    const ISPH::TrackSnapshot last = record.snapshot(3);
+    const ISPH::ParticleSet particles = ISPH::readParticles(tutorial.path("0.1/particles.vtp"));
+    std::unordered_map<ISPH::label, std::size_t> fluid;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ISPH::ParticleKind::fluid)
+        {
+            fluid.emplace(particles.id[i], i);
+        }
+    }
+    ASSERT_EQ(last.size(), fluid.size());
+    for (std::size_t k = 0; k < last.size(); ++k)
+    {
+        const auto match = fluid.find(last.id[k]);
+        ASSERT_NE(match, fluid.end()) << "id " << last.id[k];
+        EXPECT_NEAR(last.x[k], particles.x[match->second], 1e-8);
+        EXPECT_NEAR(last.z[k], particles.z[match->second], 1e-8);
+    }
+    // Still water: the drift over 0.025 s -> 0.1 s (three "periods" of 0.025 s) is tiny.
+    EXPECT_EQ(tutorial.run("massTransport", "-case '" + tutorial.path() + "' -T 0.025"), 0)
+        << tutorial.log("massTransport");
+    EXPECT_NE(tutorial.log("massTransport").find("3 periods"), std::string::npos)
+        << tutorial.log("massTransport");
+    EXPECT_NE(tutorial.log("massTransport").find("postProcessing/tracks"), std::string::npos);
 }
 
 // Still water over Bingham mud (paper section 6.2, Table 1), Hu & Adams' interface treatment,

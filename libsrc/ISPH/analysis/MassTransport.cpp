@@ -1,6 +1,7 @@
 #include "ISPH/analysis/MassTransport.hpp"
 
 #include "ISPH/analysis/Gnuplot.hpp"
+#include "ISPH/analysis/ParticleTracksRecord.hpp"
 #include "ISPH/analysis/WaveMudCase.hpp"
 #include "ISPH/case/TimeFolders.hpp"
 #include "ISPH/core/Error.hpp"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <unordered_map>
 
@@ -48,41 +50,99 @@ void chooseWholePeriods(const std::vector<scalar>& times, scalar period, std::si
     throw FatalError(message.str());
 }
 
+namespace
+{
+
+// The fluid particles of a time folder's particles.vtp.
+TrackSnapshot fluidParticles(const std::string& path, scalar time)
+{
+    const ParticleSet set = readParticles(path);
+    TrackSnapshot s;
+    s.time = time;
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+        if (set.kind[i] == ParticleKind::fluid)
+        {
+            s.id.push_back(set.id[i]);
+            s.phase.push_back(set.phase[i]);
+            s.x.push_back(set.x[i]);
+            s.z.push_back(set.z[i]);
+        }
+    }
+    return s;
+}
+
+} // namespace
+
 MassTransportProfile runMassTransport(const MassTransportOptions& options)
 {
     MassTransportProfile profile;
-    std::vector<TimeFolder> folders;
-    for (const TimeFolder& folder : listTimeFolders(options.caseDir, "particles.vtp"))
-    {
-        if (options.window.times.contains(folder.value))
-        {
-            folders.push_back(folder);
-        }
-    }
-    if (folders.size() < 2)
-    {
-        throw FatalError("mass transport: fewer than two time folders with particles.vtp in " +
-                         fs::absolute(options.caseDir).lexically_normal().string() +
-                         (options.window.times.bounded() ? " within -time" : ""));
-    }
     const scalar period =
         options.window.period > 0 ? options.window.period : readWavePeriod(options.caseDir);
+    const std::string tracksFolder =
+        options.timeFolders ? "" : findParticleTracks(options.caseDir, options.tracks);
+    std::vector<scalar> times;
+    std::vector<std::size_t> index; // into the record's times or the folders
+    std::vector<TimeFolder> folders;
+    std::unique_ptr<ParticleTracksRecord> tracks;
+    if (!tracksFolder.empty())
+    {
+        tracks = std::make_unique<ParticleTracksRecord>(tracksFolder);
+        for (std::size_t i = 0; i < tracks->times().size(); ++i)
+        {
+            if (options.window.times.contains(tracks->times()[i]))
+            {
+                times.push_back(tracks->times()[i]);
+                index.push_back(i);
+            }
+        }
+        profile.source = tracksFolder;
+        if (times.size() < 2)
+        {
+            throw FatalError("mass transport: fewer than two particleTracks records in " +
+                             tracksFolder +
+                             (options.window.times.bounded() ? " within -time" : ""));
+        }
+    }
+    else
+    {
+        for (const TimeFolder& folder : listTimeFolders(options.caseDir, "particles.vtp"))
+        {
+            if (options.window.times.contains(folder.value))
+            {
+                times.push_back(folder.value);
+                index.push_back(folders.size());
+                folders.push_back(folder);
+            }
+        }
+        profile.source = "time folders";
+        if (folders.size() < 2)
+        {
+            throw FatalError(
+                "mass transport: no particleTracks function object and fewer than two time "
+                "folders with particles.vtp in " +
+                fs::absolute(options.caseDir).lexically_normal().string() +
+                (options.window.times.bounded() ? " within -time" : ""));
+        }
+    }
     if (!(period > 0))
     {
         throw FatalError("mass transport: no wave period: give -T or constant/waveProperties");
     }
-    std::vector<scalar> times;
-    for (const TimeFolder& folder : folders)
-    {
-        times.push_back(folder.value);
-    }
     std::size_t a = 0, b = 0;
     chooseWholePeriods(times, period, a, b, profile.periods);
-    const std::string dir = options.caseDir + "/";
-    const ParticleSet first = readParticles(dir + folders[a].name + "/particles.vtp");
-    const ParticleSet last = readParticles(dir + folders[b].name + "/particles.vtp");
-    profile.ta = folders[a].value;
-    profile.tb = folders[b].value;
+    const auto load = [&](std::size_t k)
+    {
+        return tracks ? tracks->snapshot(index[k])
+                      : fluidParticles(options.caseDir + "/" + folders[k].name + "/particles.vtp",
+                                       folders[k].value);
+    };
+    const TrackSnapshot first = load(a);
+    const TrackSnapshot last = load(b);
+    const std::string nameA = tracks ? formatScalar(times[a]) : folders[a].name;
+    const std::string nameB = tracks ? formatScalar(times[b]) : folders[b].name;
+    profile.ta = times[a];
+    profile.tb = times[b];
 
     std::size_t phases = 0;
     const fs::path transport = fs::path(options.caseDir) / "constant/transportProperties";
@@ -119,8 +179,7 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     const scalar duration = profile.tb - profile.ta;
     for (std::size_t i = 0; i < first.size(); ++i)
     {
-        if (first.kind[i] != ParticleKind::fluid || first.x[i] < options.window.xMin ||
-            first.x[i] > options.window.xMax)
+        if (first.x[i] < options.window.xMin || first.x[i] > options.window.xMax)
         {
             continue;
         }
@@ -135,8 +194,8 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     }
     if (samples.empty())
     {
-        throw FatalError("mass transport: no fluid particle of t = " + folders[a].name +
-                         " in the x window and in t = " + folders[b].name);
+        throw FatalError("mass transport: no fluid particle of t = " + nameA +
+                         " in the x window and in t = " + nameB + " (" + profile.source + ")");
     }
     scalar zLow = std::numeric_limits<scalar>::max(), zHigh = -zLow;
     for (const Sample& s : samples)
@@ -175,9 +234,9 @@ MassTransportProfile runMassTransport(const MassTransportOptions& options)
     out.precision(8);
     out << "# massTransport: Lagrangian mean drift (x(t_b) - x(t_a)) / (t_b - t_a), t_a = "
         << profile.ta << " s, t_b = " << profile.tb << " s (" << profile.periods
-        << " periods of T = " << period << " s), x(t_a) in [" << bound(options.window.xMin) << ", "
-        << bound(options.window.xMax) << "] m, bins of " << dz << " m by mean elevation from "
-        << zLow << " m\n# z (the bin's mean elevation) [m]";
+        << " periods of T = " << period << " s) from " << profile.source << ", x(t_a) in ["
+        << bound(options.window.xMin) << ", " << bound(options.window.xMax) << "] m, bins of " << dz
+        << " m by mean elevation from " << zLow << " m\n# z (the bin's mean elevation) [m]";
     for (const std::string& name : profile.phaseNames)
     {
         out << "  u_" << name << " [m/s]";

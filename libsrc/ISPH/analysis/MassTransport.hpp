@@ -2,7 +2,9 @@
 // Mass transport: the Lagrangian mean drift of the fluid particles, u_L = (x(t_b) - x(t_a)) /
 // (t_b - t_a) over a whole number N of wave periods (t_b - t_a = N T), binned by the particles'
 // mean elevation (z(t_a) + z(t_b)) / 2 and averaged over the particles whose x(t_a) lies in an x
-// window; per phase and for all phases. The particles are matched by their stable id in the
+// window; per phase and for all phases. The particles are matched by their stable id, in the
+// records of a particleTracks function object (postProcessing/<name>/<startTime>/
+// particleTracks.dat, analysis/ParticleTracksRecord.hpp) when the case has one, else in the
 // time folders' particles.vtp. (A periodic wrap between t_a and t_b is not undone: use it on
 // flumes.)
 
@@ -18,9 +20,11 @@ namespace ISPH
 struct MassTransportOptions
 {
     std::string caseDir = ".";
-    SampleWindow window; // time folders to choose t_a and t_b from (default: all); period 0:
-                         // waveProperties' waveMaker { period }; the window of x(t_a)
-    scalar dz = 0;       // bin height; 0: 20 bins over the particles' elevations
+    SampleWindow window;      // time folders to choose t_a and t_b from (default: all); period 0:
+                              // waveProperties' waveMaker { period }; the window of x(t_a)
+    scalar dz = 0;            // bin height; 0: 20 bins over the particles' elevations
+    std::string tracks;       // particleTracks function object; empty: the one in the case, if any
+    bool timeFolders = false; // read the time folders even when particleTracks exist
 };
 
 struct DriftBin
@@ -36,6 +40,7 @@ struct MassTransportProfile
     int periods = 0;
     std::vector<std::string> phaseNames; // from transportProperties, else phase0, phase1, ...
     std::vector<DriftBin> bins;
+    std::string source; // what was read: "time folders" or postProcessing/<name> (particleTracks)
     std::string output; // the profile file written
     bool plotted = false;
 };
@@ -48,7 +53,8 @@ void chooseWholePeriods(const std::vector<scalar>& times, scalar period, std::si
 
 /// Computes the profile and writes postProcessing/massTransport/massTransport.dat (and a
 /// gnuplot script, with its PNG when gnuplot is on PATH). Throws FatalError with a clear
-/// message when the time folders, the period or the particles in the window are missing.
+/// message when the records (tracks or time folders), the period or the particles in the window
+/// are missing.
 MassTransportProfile runMassTransport(const MassTransportOptions& options);
 
 } // namespace ISPH

@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <tuple>
 
 using namespace ISPH;
 namespace fs = std::filesystem;
@@ -119,4 +121,83 @@ TEST(MassTransport, MissingFoldersOrPeriodIsAClearError)
     MassTransportOptions options;
     options.caseDir = (fs::temp_directory_path() / "isph_massTransport_none").string();
     EXPECT_THROW(runMassTransport(options), FatalError);
+}
+
+namespace
+{
+
+// The drifting particles of writeDriftingCase as a particleTracks record of the mud only
+// (phase 1), every 0.05 s, in two start-time folders: 0 (t = 0.05 to 2.5 s) and the restart
+// 2 (t = 2 to 3.5 s). The first folder's rows from t = 2 s on are wrong (shifted by 1 m): the
+// restart's folder must replace them.
+fs::path writeDriftingTracks(const std::string& name)
+{
+    const fs::path dir =
+        fs::temp_directory_path() / ("isph_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    for (const auto& [start, from, to] : {std::tuple{"0", 1, 50}, std::tuple{"2", 40, 70}})
+    {
+        const fs::path folder = dir / "postProcessing/mudTracks" / start;
+        fs::create_directories(folder);
+        std::ofstream out(folder / "particleTracks.dat");
+        out.precision(10);
+        out << "# particleTracks: positions of the fluid particles every 10 steps; phases 0 = "
+               "water (not recorded), 1 = mud\n# time [s]  id [-]  phase [-]  x [m]  z [m]\n";
+        for (int n = from; n <= to; ++n)
+        {
+            const scalar t = 0.05 * n;
+            const scalar phase = 2 * pi * t / T;
+            const scalar wrong = std::string(start) == "0" && n >= 40 ? 1.0 : 0.0;
+            for (int i = 0; i < 40; ++i)
+            {
+                for (int j = 0; j < 10; ++j) // z0 < 0.1: the mud
+                {
+                    const scalar x0 = 0.005 + 0.01 * i, z0 = 0.005 + 0.01 * j;
+                    out << t << ' ' << 30 * i + j << " 1 "
+                        << x0 + drift(z0) * t + 0.02 * std::sin(phase) + wrong << ' '
+                        << z0 + 0.005 * std::cos(phase) - 0.005 << '\n';
+                }
+            }
+        }
+    }
+    return dir;
+}
+
+} // namespace
+
+// From the tracks, t_a = 0.05 s and t_b = 3.05 s (the last record a whole number of periods on);
+// the profile is the mud's, exact; the water's columns are empty. With -timeFolders the case has
+// nothing to read: a clear error.
+TEST(MassTransport, ReadsParticleTracksJoiningRestarts)
+{
+    const fs::path dir = writeDriftingTracks("massTransportTracks");
+    MassTransportOptions options;
+    options.caseDir = dir.string();
+    options.window.period = T;
+    options.dz = 0.02;
+    options.window.xMin = 0.1;
+    options.window.xMax = 0.3;
+    const MassTransportProfile p = runMassTransport(options);
+    EXPECT_EQ(p.source, (dir / "postProcessing/mudTracks").string());
+    EXPECT_EQ(p.periods, 3);
+    EXPECT_NEAR(p.ta, 0.05, 1e-12);
+    EXPECT_NEAR(p.tb, 3.05, 1e-12);
+    ASSERT_EQ(p.bins.size(), 5u); // the mud's 10 rows, 2 per bin
+    // At t_a and t_b (whole periods apart) the orbits sit 0.005 (cos(2 pi t_a / T) - 1) above z0.
+    const scalar offset = 0.005 * (std::cos(2 * pi * 0.05 / T) - 1);
+    for (const DriftBin& bin : p.bins)
+    {
+        EXPECT_EQ(bin.count[1], 40);
+        EXPECT_NEAR(bin.drift[1], drift(bin.z - offset), 1e-9) << "z = " << bin.z;
+        EXPECT_EQ(bin.count[0], 0);
+        EXPECT_TRUE(std::isnan(bin.drift[0]));
+    }
+    options.tracks = "mudTracks";
+    EXPECT_NEAR(runMassTransport(options).bins[0].drift[1], p.bins[0].drift[1], 1e-15);
+    options.tracks = "waterTracks";
+    EXPECT_THROW(runMassTransport(options), FatalError);
+    options.tracks.clear();
+    options.timeFolders = true;
+    EXPECT_THROW(runMassTransport(options), FatalError);
+    fs::remove_all(dir);
 }
