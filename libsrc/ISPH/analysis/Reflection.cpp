@@ -33,7 +33,8 @@ std::complex<scalar> firstHarmonicAmplitude(const std::vector<scalar>& t,
 }
 
 WaveSeparation separateIncidentReflected(const std::vector<scalar>& x,
-                                         const std::vector<std::complex<scalar>>& Z, scalar k)
+                                         const std::vector<std::complex<scalar>>& Z, scalar k,
+                                         scalar ki)
 {
     using complex = std::complex<scalar>;
     if (x.size() < 2 || x.size() != Z.size())
@@ -42,9 +43,9 @@ WaveSeparation separateIncidentReflected(const std::vector<scalar>& x,
                          "Funke: three), found " +
                          std::to_string(x.size()));
     }
-    if (!(k > 0))
+    if (!(k > 0) || !(ki >= 0))
     {
-        throw FatalError("reflection: the wave number must be > 0");
+        throw FatalError("reflection: the wave number must be > 0 and the damping >= 0");
     }
     const scalar n = static_cast<scalar>(x.size());
     complex S = 0;
@@ -54,6 +55,11 @@ WaveSeparation separateIncidentReflected(const std::vector<scalar>& x,
     }
     WaveSeparation r;
     r.k = k;
+    r.ki = ki;
+    for (const scalar xj : x)
+    {
+        r.reference += xj / n;
+    }
     r.conditioning = 1 - std::abs(S) / n;
     if (r.conditioning < 1 - std::cos(0.1 * pi))
     {
@@ -63,14 +69,15 @@ WaveSeparation separateIncidentReflected(const std::vector<scalar>& x,
                          " m) apart to separate the waves: choose a spacing of about L/4 "
                          "(Goda & Suzuki: 0.05 < dx/L < 0.45)");
     }
-    // Least squares for (A_I, A_R): columns e^{-ikx}, e^{ikx}.
+    // Least squares for (A_I, A_R): columns e^{-(ik + ki)(x - x_m)}, e^{(ik + ki)(x - x_m)}.
+    const complex K(ki, k);
     const Eigen::Index m = static_cast<Eigen::Index>(x.size());
     Eigen::MatrixXcd M(m, 2);
     Eigen::VectorXcd z(m);
     for (Eigen::Index j = 0; j < m; ++j)
     {
-        M(j, 0) = std::polar(scalar(1), -k * x[j]);
-        M(j, 1) = std::polar(scalar(1), k * x[j]);
+        M(j, 0) = std::exp(-K * (x[j] - r.reference));
+        M(j, 1) = std::exp(K * (x[j] - r.reference));
         z(j) = Z[j];
     }
     const Eigen::Vector2cd A = M.colPivHouseholderQr().solve(z);

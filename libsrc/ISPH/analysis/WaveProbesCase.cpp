@@ -174,7 +174,8 @@ void separateWaves(const WaveProbesOptions& options, WaveProbesResult& r)
     }
     scalar depth = options.depth, g = 9.81;
     readDepthAndGravity(options.caseDir, depth, g);
-    r.separation = separateIncidentReflected(xs, Z, waveNumber(2 * pi / r.period, depth, g));
+    r.separation = separateIncidentReflected(xs, Z, waveNumber(2 * pi / r.period, depth, g),
+                                             options.reflectionDamping);
     r.reflection = true;
 
     std::ostringstream out;
@@ -186,7 +187,8 @@ void separateWaves(const WaveProbesOptions& options, WaveProbesResult& r)
     }
     out << " m, window t = [" << r.t0 << ", " << r.t1 << "] s, T = " << r.period << " s, depth "
         << depth << " m (" << (xs.size() == 2 ? "Goda & Suzuki 1976" : "Mansard & Funke 1980")
-        << ")\n"
+        << "), damping k_i = " << r.separation.ki << " 1/m, K_r at x = " << r.separation.reference
+        << " m\n"
         << "# k [rad/m]  H_I [m]  H_R [m]  K_r [-]  residual [m]  conditioning [-]\n"
         << r.separation.k << ' ' << r.separation.incidentHeight << ' '
         << r.separation.reflectedHeight << ' ' << r.separation.Kr << ' ' << r.separation.residual

@@ -24,7 +24,8 @@ struct WaveProbesOptions
     bool latestTime = false;   // only the latest start-time folder (the last restart)
     bool zeroCrossing = false; // fit the zero-crossing heights instead of the first harmonic
     std::vector<scalar> reflectionGauges; // -reflection: x of 2+ recorded gauges; empty: none
-    scalar depth = 0; // for k of the separation; 0: waveProperties' waveMaker { depth }
+    scalar depth = 0;             // for k of the separation; 0: waveProperties' waveMaker { depth }
+    scalar reflectionDamping = 0; // k_i of both waves in the separation (1/m)
 };
 
 struct WaveProbesResult

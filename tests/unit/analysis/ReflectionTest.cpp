@@ -77,6 +77,35 @@ TEST(Reflection, MansardFunkeThreeGaugesRecoverReflection)
     EXPECT_LT(s.residual, 0.05 * HI);
 }
 
+// Both waves decaying at k_i = 0.36 1/m (the sinusoidal wave's numerical damping) about the
+// gauges' mean x: with k_i given, K_r there is recovered; without it the incident wave's decay
+// across the 0.25 m reads as an extra reflection of about (1 - e^{-0.09}) / 2 = 0.043.
+TEST(Reflection, DampedWavesNeedTheirDamping)
+{
+    const scalar ki = 0.36, Kr = 0.1;
+    const std::vector<scalar> x = {2.0, 2.25};
+    const scalar xm = 2.125;
+    std::vector<std::complex<scalar>> Z;
+    for (const scalar xg : x)
+    {
+        std::vector<scalar> t, e;
+        for (scalar time = 5; time <= 5 + 10 * T; time += 0.01)
+        {
+            t.push_back(time);
+            e.push_back(0.5 * HI * std::exp(-ki * (xg - xm)) * std::cos(k * xg - omega * time) +
+                        0.5 * Kr * HI * std::exp(ki * (xg - xm)) *
+                            std::cos(k * xg + omega * time + 0.4));
+        }
+        Z.push_back(firstHarmonicAmplitude(t, e, omega));
+    }
+    const WaveSeparation damped = separateIncidentReflected(x, Z, k, ki);
+    EXPECT_NEAR(damped.Kr, Kr, 2e-3);
+    EXPECT_NEAR(damped.reference, xm, 1e-12);
+    const WaveSeparation plain = separateIncidentReflected(x, Z, k);
+    EXPECT_GT(std::abs(plain.Kr - Kr), 0.02); // the bias the damping removes
+    EXPECT_THROW(separateIncidentReflected(x, Z, k, -0.1), FatalError);
+}
+
 TEST(Reflection, StandingAndProgressiveWaves)
 {
     EXPECT_NEAR(separate({3.0, 3.3}, 1.0, 0.7, 0, 1).Kr, 1.0, 1e-6);

@@ -60,6 +60,9 @@ int main(int argc, char** argv)
     add("reflection", po::value<std::string>(),
         "x1,x2[,x3...]: separate the incident and reflected waves at these gauges (Goda & "
         "Suzuki with two, Mansard & Funke with more) and print K_r");
+    add("reflectionDamping", po::value<scalar>(),
+        "k_i (1/m) of both waves in the -reflection separation (default 0), e.g. the flume's "
+        "numerical damping; K_r is then at the gauges' mean x");
     add("depth", po::value<scalar>(),
         "still-water depth (m) for the reflection's wave number; default: "
         "waveProperties' waveMaker { depth }");
@@ -81,6 +84,8 @@ int main(int argc, char** argv)
         {
             o.reflectionGauges = parseScalarList(args.options()["reflection"].as<std::string>());
         }
+        o.reflectionDamping =
+            args.has("reflectionDamping") ? args.options()["reflectionDamping"].as<scalar>() : 0;
         o.depth = args.has("depth") ? args.options()["depth"].as<scalar>() : 0;
         const WaveProbesResult r = runWaveProbes(o);
         if (args.has("theory"))
