@@ -8,6 +8,7 @@
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
 #include "ISPH/sph/InterfaceColour.hpp"
+#include "ISPH/sph/LatticeStiffness.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 
 #include <algorithm>
@@ -283,6 +284,25 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     }
     stages_.output = report_.addStage("output");
 
+    {
+        // The pressure gradient's lattice term must hold the arrangement of the particles
+        // (sph/LatticeStiffness.hpp): warn at the deepest hydrostatic pressure of the fluid.
+        scalar top = -1e300, bottom = 1e300;
+        for (std::size_t i = 0; i < particles_.size(); ++i)
+        {
+            if (particles_.kind[i] == ParticleKind::fluid)
+            {
+                top = std::max(top, particles_.z[i]);
+                bottom = std::min(bottom, particles_.z[i]);
+            }
+        }
+        const std::string lattice =
+            latticeStabilityWarning(discretisation_, mag(g_) * std::max(top - bottom, 0.0));
+        if (!lattice.empty())
+        {
+            std::cerr << "Warning: system/isphSchemes: " << lattice << std::endl;
+        }
+    }
     schemes_.reportUnused(std::cerr);
     solution_.reportUnused(std::cerr);
     runCase.controlDict().reportUnused(std::cerr);

@@ -1,5 +1,6 @@
 #pragma once
-// A square lattice patch as the solver sets it up (dp = 0.01 m, hybrid kernel, h = 1.3 dp),
+// A square lattice patch as the solver sets it up (dp = 0.01 m, by default the hybrid kernel at
+// h = 1.3 dp),
 // built by blockParticles from dictionary text, and the worst error of an operator over
 // chosen particles: what the operator tests share (OperatorTest.cpp, the rheology tests).
 
@@ -27,6 +28,9 @@ constexpr scalar length = 0.1; // the length scale of the test fields (m)
 
 const char* const waterTransport = "phases (water); water { rho 1000; nu 1e-6; }";
 
+/// The tutorials' kernel (eq. 27 at h = 1.3 dp).
+const char* const hybridKernel = "type hybrid; hOverDp 1.3; splineWeight 0.1;";
+
 /// A 24 x 24 water patch on [0, 0.24]^2 without walls.
 const char* const waterSquare =
     "dp 0.01; fluid { water { type box; min (0 0); max (0.24 0.24); phase water; } }";
@@ -49,12 +53,12 @@ struct LatticePatch
     vector edgeMin, edgeMax; // the patch edge: the fluid cells' bounding box
 
     explicit LatticePatch(const std::string& blockText,
-                          const std::string& transportText = waterTransport)
+                          const std::string& transportText = waterTransport,
+                          const std::string& kernelText = hybridKernel)
         : transport(Dictionary::readString(transportText, "constant/transportProperties")),
           blocks(Dictionary::readString(blockText, "system/blockParticlesDict")),
-          kernelDict(
-              Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel")),
-          phases(transport), builder(blocks, phases, vector{}), particles(builder.generate()),
+          kernelDict(Dictionary::readString(kernelText, "kernel")), phases(transport),
+          builder(blocks, phases, vector{}), particles(builder.generate()),
           domain(builder.domain()), discretisation(kernelDict, domain.dp),
           list(domain, discretisation.table())
     {
