@@ -4,12 +4,18 @@
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/AtomicFile.hpp"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
+#include <vtkLogger.h>
 #include <vtkLongLongArray.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -17,10 +23,15 @@
 #include <vtkStringArray.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
 #include <sstream>
 
 namespace ISPH
@@ -100,6 +111,248 @@ std::vector<std::string> readPatchNames(vtkFieldData* fieldData, const std::stri
         names.push_back(strings->GetValue(i));
     }
     return names;
+}
+
+/// VTK's output window while a VtkMessages lives: it hands the messages of objects that
+/// nobody watches (VTK's internal parser and compressor) to it instead of printing them.
+class CapturingOutputWindow : public vtkOutputWindow
+{
+public:
+    static CapturingOutputWindow* New();
+    vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow) void DisplayText(const char* text) override
+    {
+        if (sink && text)
+        {
+            sink(text);
+        }
+    }
+    std::function<void(const char*)> sink;
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+/// Collects VTK's errors and warnings of one read or write instead of letting VTK print them
+/// (its output window writes several coloured lines per problem); the first one becomes part
+/// of the suite's one-line message. The objects of the read or write are watched (VTK prints
+/// nothing for an object with an observer of its errors), and VTK's output window is replaced
+/// while it lives for those that cannot be.
+class VtkMessages
+{
+public:
+    VtkMessages()
+        : previous_(vtkOutputWindow::GetInstance()),
+          verbosity_(vtkLogger::GetCurrentVerbosityCutoff())
+    {
+        // VTK's logger prints the errors on stderr besides the output window.
+        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+        command_->SetClientData(this);
+        command_->SetCallback(
+            [](vtkObject*, unsigned long, void* self, void* text)
+            { static_cast<VtkMessages*>(self)->add(static_cast<const char*>(text)); });
+        window_->sink = [this](const char* text) { add(text); };
+        vtkOutputWindow::SetInstance(window_);
+    }
+    ~VtkMessages()
+    {
+        vtkOutputWindow::SetInstance(previous_);
+        vtkLogger::SetStderrVerbosity(verbosity_);
+    }
+    VtkMessages(const VtkMessages&) = delete;
+    VtkMessages& operator=(const VtkMessages&) = delete;
+
+    /// Sends the errors and warnings of `object` here.
+    void watch(vtkObject* object)
+    {
+        if (object)
+        {
+            object->AddObserver(vtkCommand::ErrorEvent, command_);
+            object->AddObserver(vtkCommand::WarningEvent, command_);
+        }
+    }
+    vtkCommand* command() { return command_; }
+    bool empty() const { return first_.empty(); }
+    /// "VTK: <the first message>", or "" when there was none.
+    std::string text() const { return first_.empty() ? "" : "VTK: " + first_; }
+
+private:
+    void add(const char* text)
+    {
+        if (first_.empty() && text)
+        {
+            first_ = shorten(text);
+        }
+    }
+
+    /// VTK's "ERROR: In <source>, line N\n<class> (0x...): <message>\n\n" as "<message>".
+    static std::string shorten(std::string text)
+    {
+        if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+        {
+            const auto end = text.find('\n');
+            text = end == std::string::npos ? text : text.substr(end + 1);
+        }
+        const auto object = text.find("): ");
+        if (object != std::string::npos && object < 80)
+        {
+            text = text.substr(object + 3);
+        }
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        {
+            text.pop_back();
+        }
+        for (char& c : text)
+        {
+            c = c == '\n' ? ' ' : c;
+        }
+        return text;
+    }
+
+    vtkSmartPointer<vtkOutputWindow> previous_;
+    vtkLogger::Verbosity verbosity_;
+    vtkNew<CapturingOutputWindow> window_;
+    std::string first_;
+    vtkNew<vtkCallbackCommand> command_;
+};
+
+/// Checks the appended binary data of a VTK XML file against the file before VTK reads it.
+/// VTK trusts the block counts and sizes in the data headers: a corrupted count makes it
+/// allocate without bound (the run hangs or exhausts the memory instead of stopping with an
+/// error), and a truncated file is read past its end. Files without appended raw data are
+/// left to VTK.
+void checkAppendedData(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+    // The XML part, up to the '_' that starts the appended data.
+    std::string head;
+    std::size_t marker = std::string::npos;
+    std::size_t appended = std::string::npos;
+    char buffer[4096];
+    while (head.size() < (1u << 20) && in.read(buffer, sizeof buffer).gcount() > 0)
+    {
+        head.append(buffer, static_cast<std::size_t>(in.gcount()));
+        appended = head.find("<AppendedData");
+        marker = appended == std::string::npos ? marker : head.find('_', appended);
+        if (marker != std::string::npos)
+        {
+            break;
+        }
+    }
+    if (appended == std::string::npos || marker == std::string::npos)
+    {
+        return;
+    }
+    const std::string appendedTag = head.substr(appended, marker - appended);
+    if (appendedTag.find("encoding=\"raw\"") == std::string::npos)
+    {
+        return;
+    }
+    const std::string xml = head.substr(0, appended);
+    const std::uint64_t start = marker + 1;
+    std::smatch match;
+    const std::uint64_t headerSize =
+        std::regex_search(xml, match, std::regex("header_type=\"UInt64\"")) ? 8 : 4;
+    const bool compressed = xml.find("compressor=\"") != std::string::npos;
+    in.clear();
+
+    const auto corrupted = [&](const std::string& array, const std::string& what)
+    { throw FatalError(path + ": truncated or corrupted: array '" + array + "' " + what); };
+    const auto readHeader = [&](const std::string& array, std::uint64_t position)
+    {
+        if (position + headerSize > size)
+        {
+            corrupted(array,
+                      "has its data past the end of the file (" + std::to_string(size) + " bytes)");
+        }
+        std::uint64_t value = 0;
+        in.seekg(static_cast<std::streamoff>(position));
+        in.read(reinterpret_cast<char*>(&value), static_cast<std::streamsize>(headerSize));
+        return value;
+    };
+
+    const std::regex element("<(DataArray|Array)\\b([^>]*)>");
+    const std::regex nameAttribute("\\bName=\"([^\"]*)\"");
+    const std::regex offsetAttribute("\\boffset=\"\\s*([0-9]+)\\s*\"");
+    const std::regex typeAttribute("\\btype=\"([A-Za-z0-9]+)\"");
+    const std::regex componentsAttribute("\\bNumberOfComponents=\"\\s*([0-9]+)\\s*\"");
+    const std::regex pointsAttribute("\\bNumberOfPoints=\"\\s*([0-9]+)\\s*\"");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element);
+         it != std::sregex_iterator(); ++it)
+    {
+        const std::string attributes = (*it)[2];
+        if (!std::regex_search(attributes, match, offsetAttribute))
+        {
+            continue;
+        }
+        const std::uint64_t offset = std::stoull(match[1]);
+        const std::string name =
+            std::regex_search(attributes, match, nameAttribute) ? match[1].str() : "?";
+        const std::uint64_t position = start + offset;
+        std::uint64_t bytes = 0; // uncompressed
+        if (compressed)
+        {
+            const std::uint64_t blocks = readHeader(name, position);
+            const std::uint64_t blockSize = readHeader(name, position + headerSize);
+            const std::uint64_t lastSize = readHeader(name, position + 2 * headerSize);
+            if (blocks > size / headerSize || blockSize > (1u << 30) || lastSize > blockSize)
+            {
+                corrupted(name, "has a compression header that does not fit the file (" +
+                                    std::to_string(blocks) + " blocks of " +
+                                    std::to_string(blockSize) + " bytes)");
+            }
+            std::uint64_t stored = 0;
+            for (std::uint64_t block = 0; block < blocks; ++block)
+            {
+                stored += readHeader(name, position + (3 + block) * headerSize);
+                if (stored > size)
+                {
+                    break;
+                }
+            }
+            if (position + (3 + blocks) * headerSize + stored > size)
+            {
+                corrupted(name, "has its data past the end of the file (" + std::to_string(size) +
+                                    " bytes)");
+            }
+            bytes = blocks == 0 ? 0 : (blocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
+            // zlib expands a block by at most about 1032 times.
+            if (bytes > 1100 * (stored + 64))
+            {
+                corrupted(name, "claims " + std::to_string(bytes) + " bytes from " +
+                                    std::to_string(stored) + " compressed");
+            }
+        }
+        else
+        {
+            bytes = readHeader(name, position);
+            if (position + headerSize + bytes > size)
+            {
+                corrupted(name, "has its data past the end of the file (" + std::to_string(size) +
+                                    " bytes)");
+            }
+        }
+        // The point coordinates must match the piece's NumberOfPoints, which VTK allocates.
+        if (name == "Points" && std::regex_search(xml, match, pointsAttribute))
+        {
+            const std::uint64_t points = std::stoull(match[1]);
+            const std::string type =
+                std::regex_search(attributes, match, typeAttribute) ? match[1].str() : "";
+            const std::uint64_t components =
+                std::regex_search(attributes, match, componentsAttribute) ? std::stoull(match[1])
+                                                                          : 1;
+            const std::uint64_t width = type == "Float64" ? 8 : type == "Float32" ? 4 : 0;
+            if (width && points > size * 1100)
+            {
+                corrupted(name, "is read for NumberOfPoints " + std::to_string(points) +
+                                    ", more than the file can hold");
+            }
+            if (width && bytes != points * components * width)
+            {
+                corrupted(name, "holds " + std::to_string(bytes) + " bytes, not the " +
+                                    std::to_string(points * components * width) +
+                                    " of NumberOfPoints " + std::to_string(points));
+            }
+        }
+    }
 }
 
 } // namespace
@@ -183,15 +436,18 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
     writeAtomically(path,
                     [&](const std::string& temporary)
                     {
+                        VtkMessages messages;
                         vtkNew<vtkXMLPolyDataWriter> writer;
+                        messages.watch(writer);
                         writer->SetFileName(temporary.c_str());
                         writer->SetInputData(poly);
                         writer->SetDataModeToAppended();
                         writer->EncodeAppendedDataOff();
                         writer->SetCompressorTypeToZLib();
-                        if (writer->Write() != 1)
+                        if (writer->Write() != 1 || !messages.empty())
                         {
-                            throw FatalError("cannot write particle file '" + temporary + "'");
+                            throw FatalError("cannot write particle file '" + temporary + "'" +
+                                             (messages.empty() ? "" : ": ") + messages.text());
                         }
                     });
 }
@@ -205,13 +461,24 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
     {
         throw FatalError("particle file '" + path + "' does not exist");
     }
+    VtkMessages messages;
     vtkNew<vtkXMLPolyDataReader> reader;
+    messages.watch(reader);
     if (!reader->CanReadFile(path.c_str()))
     {
         throw FatalError("'" + path + "' is not a readable VTK PolyData (.vtp) file");
     }
+    checkAppendedData(path);
+    reader->SetParserErrorObserver(messages.command());
+    reader->SetReaderErrorObserver(messages.command());
+    messages.watch(reader->GetExecutive());
     reader->SetFileName(path.c_str());
     reader->Update();
+    if (!messages.empty() || reader->GetErrorCode() != 0)
+    {
+        throw FatalError(path + ": truncated or corrupted: " +
+                         (messages.empty() ? std::string("VTK cannot read it") : messages.text()));
+    }
     vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
     if (!poly || !poly->GetPoints())
     {

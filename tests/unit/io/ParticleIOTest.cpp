@@ -208,6 +208,71 @@ TEST(ParticleIO, MissingOrCorruptFileIsAClearError)
     fs::remove_all(dir);
 }
 
+// A truncated or corrupted particles.vtp is one clear error naming the file, and none of
+// VTK's own messages reach stderr. A corrupted block header of the appended data (VTK trusts
+// its block count and would allocate without bound) is refused before VTK reads it. A damaged
+// file that VTK still reads must give back the particles as written.
+TEST(ParticleIO, TruncatedOrCorruptedFileIsOneClearError)
+{
+    const fs::path dir = freshDirectory("damaged");
+    const std::string good = (dir / "good.vtp").string();
+    const ParticleSet particles = randomParticles(400);
+    writeParticles(good, particles, 0.5);
+    std::ifstream in(good, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    ASSERT_GT(data, 100u);
+    ASSERT_LT(data + 1000, bytes.size());
+
+    std::vector<std::pair<std::string, std::string>> damaged; // what, content
+    for (const std::size_t length : {std::size_t{40}, data / 2, data - 5, data + 3, data + 30})
+    {
+        damaged.emplace_back("truncated to " + std::to_string(length), bytes.substr(0, length));
+    }
+    for (int tenth = 1; tenth < 10; ++tenth)
+    {
+        const std::size_t length = data + (bytes.size() - 40 - data) * tenth / 10;
+        damaged.emplace_back("truncated to " + std::to_string(length), bytes.substr(0, length));
+    }
+    for (int step = 0; step < 12; ++step)
+    {
+        // 8 bytes overwritten, from the first block header to the end of the data.
+        const std::size_t offset = data + (bytes.size() - 40 - data) * step / 12;
+        std::string content = bytes;
+        std::fill_n(content.begin() + static_cast<std::ptrdiff_t>(offset), 8, '\x55');
+        damaged.emplace_back("8 bytes at " + std::to_string(offset), content);
+    }
+    // The block count of the first array (TimeValue) as large as the header allows.
+    std::string hugeCount = bytes;
+    std::fill_n(hugeCount.begin() + static_cast<std::ptrdiff_t>(data), 4, '\xff');
+    damaged.emplace_back("block count 2^32-1", hugeCount);
+
+    int refused = 0;
+    const std::string path = (dir / "damaged.vtp").string();
+    for (const auto& [what, content] : damaged)
+    {
+        std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
+        ::testing::internal::CaptureStderr();
+        try
+        {
+            const ParticleSet read = readParticles(path);
+            EXPECT_EQ(read.x, particles.x) << what;
+            EXPECT_EQ(read.p, particles.p) << what;
+            EXPECT_EQ(read.id, particles.id) << what;
+        }
+        catch (const FatalError& error)
+        {
+            ++refused;
+            const std::string message = error.what();
+            EXPECT_NE(message.find(path), std::string::npos) << what << ": " << message;
+            EXPECT_EQ(message.find('\n'), std::string::npos) << what << ": " << message;
+        }
+        EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << what;
+    }
+    EXPECT_GE(refused, static_cast<int>(damaged.size()) - 2);
+    fs::remove_all(dir);
+}
+
 TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
 {
     const fs::path dir = freshDirectory("atomic");
