@@ -38,6 +38,12 @@ TimeControl TimeControl::read(const Dictionary& dict)
     {
         dict.error("writeInterval", "must be a whole number of steps with writeControl timeStep");
     }
+    if (dict.found("progressInterval") && !(dict.get<scalar>("progressInterval") >= 0))
+    {
+        dict.error("progressInterval",
+                   "must not be negative (wall-clock seconds between progress lines; 0 "
+                   "prints every step)");
+    }
     if (t.timePrecision < 1 || t.timePrecision > 17)
     {
         dict.error("timePrecision", "must be between 1 and 17");
