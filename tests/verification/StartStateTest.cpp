@@ -8,11 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 using namespace ISPH;
 using ISPH::testing::TutorialCase;
@@ -129,4 +131,75 @@ TEST(StartState, EndTimeAlreadyReachedSaysSo)
         << log;
     EXPECT_EQ(log.find("Run summary"), std::string::npos) << log;
     EXPECT_EQ(tutorial.times().size(), 2u);
+}
+
+namespace
+{
+/// The names of the arrays in a particle file (its XML part), sorted.
+std::vector<std::string> arrayNames(const std::string& bytes)
+{
+    std::vector<std::string> names;
+    const std::string xml = bytes.substr(0, bytes.find("<AppendedData"));
+    for (auto at = xml.find(" Name=\""); at != std::string::npos; at = xml.find(" Name=\"", at + 1))
+    {
+        const auto start = at + 7;
+        names.push_back(xml.substr(start, xml.find('"', start) - start));
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+} // namespace
+
+// The start folder carries the same arrays as the later time folders (blockParticles writes
+// the particle state only; the solver adds freeSurface and numberDensity at the start state),
+// so that ParaView can colour by them at the first time; the particle state in it stays as
+// blockParticles wrote it.
+TEST(StartState, StartFolderCarriesTheArraysOfLaterTimes)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    const ParticleSet written = readParticles(tutorial.path("0/particles.vtp"));
+    EXPECT_TRUE(readParticleArray(tutorial.path("0/particles.vtp"), "freeSurface").empty());
+    ASSERT_EQ(tutorial.run("ispHMudFoam", "-case '" + tutorial.path() + "' -steps 1"), 0)
+        << tutorial.log("ispHMudFoam");
+    ASSERT_EQ(tutorial.times().size(), 2u);
+    const std::string later = tutorial.times()[1].name + "/particles.vtp";
+    EXPECT_EQ(arrayNames(tutorial.text("0/particles.vtp")), arrayNames(tutorial.text(later)));
+
+    scalar time = -1;
+    const ParticleSet start = readParticles(tutorial.path("0/particles.vtp"), &time);
+    EXPECT_EQ(time, 0.0);
+    EXPECT_EQ(start.x, written.x);
+    EXPECT_EQ(start.z, written.z);
+    EXPECT_EQ(start.p, written.p);
+    EXPECT_EQ(start.mass, written.mass);
+    EXPECT_EQ(start.id, written.id);
+    const std::vector<scalar> surface =
+        readParticleArray(tutorial.path("0/particles.vtp"), "freeSurface");
+    const std::vector<scalar> density =
+        readParticleArray(tutorial.path("0/particles.vtp"), "numberDensity");
+    ASSERT_EQ(surface.size(), start.size());
+    ASSERT_EQ(density.size(), start.size());
+    // The top row of the water at rest is its free surface, nothing below it is; the number
+    // density is positive everywhere.
+    scalar top = -1e9;
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        top = start.kind[i] == ParticleKind::fluid ? std::max(top, start.z[i]) : top;
+    }
+    int flagged = 0;
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        EXPECT_GT(density[i], 0) << i;
+        if (start.kind[i] == ParticleKind::fluid && start.z[i] > top - 1e-9)
+        {
+            EXPECT_EQ(surface[i], 1.0) << "top fluid particle " << i;
+        }
+        if (start.kind[i] == ParticleKind::fluid && start.z[i] < top - 0.05)
+        {
+            EXPECT_EQ(surface[i], 0.0) << "deep fluid particle " << i;
+        }
+        flagged += surface[i] == 1.0;
+    }
+    EXPECT_GT(flagged, 30);
 }

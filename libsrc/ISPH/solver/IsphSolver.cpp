@@ -229,7 +229,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     time_ = start.value;
     // The step count continues with the restart: what happens every N steps (reordering,
     // function objects) happens at the same steps as in an uninterrupted run.
-    particles_ = readParticles(runCase.path(start.name + "/particles.vtp"), &time_, &stepIndex_);
+    startFile_ = runCase.path(start.name + "/particles.vtp");
+    particles_ = readParticles(startFile_, &time_, &stepIndex_);
     checkStartState(particles_, domain_, phases_, runCase.path(start.name + "/particles.vtp"));
     fields_.resize(particles_.size());
     scratch_.resize(particles_.size());
@@ -603,6 +604,44 @@ void IsphSolver::step(scalar dt)
     report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
 }
 
+void IsphSolver::completeStartFile() const
+{
+    const std::size_t n = particles_.size();
+    if (readParticleArray(startFile_, "freeSurface").size() == n &&
+        readParticleArray(startFile_, "numberDensity").size() == n)
+    {
+        return;
+    }
+    // The start state as the first step sees it, on copies (the run's particles, list and
+    // fields are untouched, and so is the run).
+    ParticleSet state = particles_;
+    NeighbourList neighbours(domain_, discretisation_.table());
+    neighbours.setGradientScale(discretisation_.gradientScale());
+    neighbours.build(state);
+    ParticleFields fields;
+    fields.resize(n);
+    computeNumberDensity(neighbours, discretisation_.table(), discretisation_.sigma0(), state,
+                         fields.sigma);
+    if (freeSurface_)
+    {
+        freeSurface_->detect(neighbours, state, fields);
+    }
+    std::vector<scalar> surface(fields.freeSurface.begin(), fields.freeSurface.end());
+    try
+    {
+        scalar time = time_;
+        long timeIndex = stepIndex_;
+        const ParticleSet stored = readParticles(startFile_, &time, &timeIndex);
+        writeParticles(startFile_, stored, time,
+                       {{"freeSurface", &surface}, {"numberDensity", &fields.sigma}}, timeIndex);
+    }
+    catch (const FatalError& error)
+    {
+        std::cerr << "Warning: " << startFile_ << " keeps the particle state only: " << error.what()
+                  << "\n";
+    }
+}
+
 void IsphSolver::checkState() const
 {
     const std::size_t n = particles_.size();
@@ -673,6 +712,7 @@ void IsphSolver::run(long stepLimit)
              << "): nothing to do; raise endTime in system/controlDict to continue\n";
         return;
     }
+    completeStartFile();
     stopRequested = false;
     auto previousInt = std::signal(SIGINT, onSignal);
     auto previousTerm = std::signal(SIGTERM, onSignal);

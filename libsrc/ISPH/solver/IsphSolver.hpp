@@ -69,6 +69,11 @@ private:
     };
 
     scalar nextDeltaT() const;
+    /// Gives the start file the arrays that the solver writes at every write time
+    /// (freeSurface, numberDensity) when it lacks them (blockParticles writes the particle
+    /// state only), so that every time folder carries the same arrays; the particle state in
+    /// it is left as it was. A file that cannot be rewritten only gives a warning.
+    void completeStartFile() const;
     void checkState() const;
     void setViscosity();
     void updateNeighbours();
@@ -110,6 +115,7 @@ private:
     int nCorrectors_ = 1;
     scalar correctionTolerance_ = 0;
     int reorderInterval_ = 20;
+    std::string startFile_; // the particles.vtp the run starts from
     int maxFailedSolves_ = 5;
     int failedSolves_ = 0;
     scalar time_ = 0;
