@@ -1,6 +1,7 @@
 #include "ISPH/io/AtomicFile.hpp"
 
 #include "ISPH/core/Error.hpp"
+#include "ISPH/core/KillPoint.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@ void writeAtomically(const std::string& path, const std::function<void(const std
         fs::remove(temporary, ignored);
         throw;
     }
+    killPoint("beforeRename"); // the kill tests: a complete temporary, the old file in place
     std::error_code ec;
     fs::rename(temporary, target, ec);
     if (ec)

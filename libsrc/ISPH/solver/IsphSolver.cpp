@@ -5,6 +5,7 @@
 #include "ISPH/boundaries/Periodicity.hpp"
 #include "ISPH/case/WriteSchedule.hpp"
 #include "ISPH/core/Error.hpp"
+#include "ISPH/core/KillPoint.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
 #include "ISPH/sph/InterfaceColour.hpp"
@@ -591,6 +592,7 @@ void IsphSolver::step(scalar dt)
         }
     }
     projection(dt);
+    killPoint("midStep"); // the kill tests: the step's state lost
     incompressibilityCorrection(dt);
     models_->correctVelocity(context);
     {
@@ -673,7 +675,8 @@ void IsphSolver::write()
     auto timer = report_.time(stages_.output);
     const std::string name = case_.timeName(time_);
     std::filesystem::create_directories(case_.path(name));
-    output_ = particles_; // reuses the arrays of the last write
+    killPoint("timeFolderCreated"); // the kill tests: a time folder without particles.vtp
+    output_ = particles_;           // reuses the arrays of the last write
     extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
     std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
@@ -695,7 +698,9 @@ void IsphSolver::write()
         arrays.push_back({"colour", &fields_.colour});
     }
     writeParticles(case_.path(name + "/particles.vtp"), output_, time_, arrays, stepIndex_);
+    killPoint("beforeCollection"); // the kill tests: particles.pvd without the new folder
     writeCollection(case_.root());
+    killPoint("beforeFunctionsWrite");
     functions_->write();
     log_ << "Wrote time " << name << std::endl;
 }
