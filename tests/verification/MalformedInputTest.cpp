@@ -103,6 +103,13 @@ std::size_t appendedData(const std::string& bytes)
     return bytes.find('_', bytes.find("<AppendedData")) + 1;
 }
 
+/// Sets the value of the first XML attribute `name` in a particle file's bytes.
+void setAttribute(std::string& bytes, const std::string& name, const std::string& value)
+{
+    const auto start = bytes.find(name + "=\"") + name.size() + 2;
+    bytes.replace(start, bytes.find('"', start) - start, value);
+}
+
 const std::string controlDict = "system/controlDict";
 const std::string blockDict = "system/blockParticlesDict";
 const std::string transport = "constant/transportProperties";
@@ -198,6 +205,10 @@ std::vector<Malformed> catalogue()
          foam,
          replacing(controlDict, "startFrom       latestTime;", "startFrom firstTime;"),
          {"system/controlDict:11: keyword 'startFrom': 'firstTime' is not one of"}},
+        {"WriteIntervalTooSmallForAnyPrecision",
+         foam,
+         replacing(controlDict, "writeInterval   0.1;", "writeInterval 1e-20;"),
+         {"system/controlDict:16: keyword 'writeInterval': is too small for the times of the run"}},
         {"TimePrecisionZero",
          foam,
          appending(controlDict, "timePrecision 0;\n"),
@@ -441,6 +452,30 @@ std::vector<Malformed> catalogue()
                  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(u + 20), 16, '\xa5');
              }),
          {"0/particles.vtp: truncated or corrupted: VTK: Zlib error while uncompressing data"}},
+        {"ParticleFileVertexCountHuge",
+         foam,
+         particleBytes(
+             [](std::string& bytes)
+             {
+                 // VTK allocated the cells by the count: std::bad_alloc was the message.
+                 setAttribute(bytes, "NumberOfVerts", "99999999999");
+             }),
+         {"0/particles.vtp: truncated or corrupted: array 'offsets' holds"}},
+        {"ParticleFileComponentCountHuge",
+         foam,
+         particleBytes(
+             [](std::string& bytes)
+             {
+                 // VTK allocated by the count: the solver hung.
+                 const std::string from = "Name=\"U\" NumberOfComponents=\"3\"";
+                 bytes.replace(bytes.find(from), from.size(),
+                               "Name=\"U\" NumberOfComponents=\"999999999\"");
+             }),
+         {"0/particles.vtp: truncated or corrupted: array 'U' holds"}},
+        {"ParticleFilePointCountWrong",
+         foam,
+         particleBytes([](std::string& bytes) { setAttribute(bytes, "NumberOfPoints", "1000"); }),
+         {"0/particles.vtp: truncated or corrupted: array 'U' holds"}},
         {"ParticleFileWithoutPressure",
          foam,
          particleBytes([](std::string& bytes)

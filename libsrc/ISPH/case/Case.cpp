@@ -68,6 +68,14 @@ TimeControl TimeControl::read(const Dictionary& dict)
         {
             ++t.timePrecision;
         }
+        if (!distinct(t.timePrecision))
+        {
+            dict.error("writeInterval", "is too small for the times of the run: two write times "
+                                        "near endTime " +
+                                            formatScalar(t.endTime) +
+                                            " would share a folder name even with "
+                                            "timePrecision 17");
+        }
         if (t.timePrecision != given)
         {
             const Entry* entry = dict.findEntry("timePrecision");

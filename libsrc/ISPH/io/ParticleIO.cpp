@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -269,16 +270,42 @@ void checkAppendedData(const std::string& path)
         return value;
     };
 
-    const std::regex element("<(DataArray|Array)\\b([^>]*)>");
+    // Each array's size must be what the counts of its piece make it (VTK allocates by the
+    // counts): NumberOfPoints tuples for point data and points, NumberOfVerts (and so on) for
+    // a cell array's offsets; no count may exceed the bytes the file's data can hold.
+    const std::regex element("<(/?)(DataArray|Array|PointData|CellData|Points|Verts|Lines|"
+                             "Strips|Polys|Piece)\\b([^>]*)>");
     const std::regex nameAttribute("\\bName=\"([^\"]*)\"");
     const std::regex offsetAttribute("\\boffset=\"\\s*([0-9]+)\\s*\"");
     const std::regex typeAttribute("\\btype=\"([A-Za-z0-9]+)\"");
     const std::regex componentsAttribute("\\bNumberOfComponents=\"\\s*([0-9]+)\\s*\"");
-    const std::regex pointsAttribute("\\bNumberOfPoints=\"\\s*([0-9]+)\\s*\"");
+    const std::regex countAttribute(
+        "\\bNumberOf(Points|Verts|Lines|Strips|Polys)=\"\\s*([0-9]+)\\s*\"");
+    std::map<std::string, std::uint64_t> counts; // of the current piece
+    std::string section;
+    std::uint64_t total = 0; // uncompressed bytes of all arrays
     for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element);
          it != std::sregex_iterator(); ++it)
     {
-        const std::string attributes = (*it)[2];
+        const bool closing = (*it)[1] == "/";
+        const std::string tag = (*it)[2];
+        const std::string attributes = (*it)[3];
+        if (tag == "Piece" && !closing)
+        {
+            counts.clear();
+            for (auto count =
+                     std::sregex_iterator(attributes.begin(), attributes.end(), countAttribute);
+                 count != std::sregex_iterator(); ++count)
+            {
+                counts[(*count)[1]] = std::stoull((*count)[2]);
+            }
+            continue;
+        }
+        if (tag != "DataArray" && tag != "Array")
+        {
+            section = closing ? "" : tag;
+            continue;
+        }
         if (!std::regex_search(attributes, match, offsetAttribute))
         {
             continue;
@@ -330,27 +357,45 @@ void checkAppendedData(const std::string& path)
                                     " bytes)");
             }
         }
-        // The point coordinates must match the piece's NumberOfPoints, which VTK allocates.
-        if (name == "Points" && std::regex_search(xml, match, pointsAttribute))
+        total += bytes;
+        const std::string type =
+            std::regex_search(attributes, match, typeAttribute) ? match[1].str() : "";
+        static const std::map<std::string, std::uint64_t> widths{
+            {"Float64", 8}, {"Float32", 4}, {"Int64", 8},  {"UInt64", 8}, {"Int32", 4},
+            {"UInt32", 4},  {"Int16", 2},   {"UInt16", 2}, {"Int8", 1},   {"UInt8", 1}};
+        const auto width = widths.find(type);
+        const std::uint64_t components =
+            std::regex_search(attributes, match, componentsAttribute) ? std::stoull(match[1]) : 1;
+        std::string count;
+        if (section == "PointData" || section == "Points")
         {
-            const std::uint64_t points = std::stoull(match[1]);
-            const std::string type =
-                std::regex_search(attributes, match, typeAttribute) ? match[1].str() : "";
-            const std::uint64_t components =
-                std::regex_search(attributes, match, componentsAttribute) ? std::stoull(match[1])
-                                                                          : 1;
-            const std::uint64_t width = type == "Float64" ? 8 : type == "Float32" ? 4 : 0;
-            if (width && points > size * 1100)
-            {
-                corrupted(name, "is read for NumberOfPoints " + std::to_string(points) +
-                                    ", more than the file can hold");
-            }
-            if (width && bytes != points * components * width)
+            count = "Points";
+        }
+        else if ((section == "Verts" || section == "Lines" || section == "Strips" ||
+                  section == "Polys") &&
+                 name == "offsets")
+        {
+            count = section;
+        }
+        if (width != widths.end() && !count.empty() && counts.count(count))
+        {
+            const std::uint64_t tuples = counts.at(count);
+            // (the product is formed only when it cannot overflow)
+            if ((tuples > 0 && (components > bytes || tuples > bytes)) ||
+                bytes != tuples * components * width->second)
             {
                 corrupted(name, "holds " + std::to_string(bytes) + " bytes, not the " +
-                                    std::to_string(points * components * width) +
-                                    " of NumberOfPoints " + std::to_string(points));
+                                    std::to_string(components) + " x " + std::to_string(tuples) +
+                                    " values of NumberOfComponents and NumberOf" + count);
             }
+        }
+    }
+    for (const auto& [name, count] : counts)
+    {
+        if (count > total)
+        {
+            throw FatalError(path + ": truncated or corrupted: NumberOf" + name + " " +
+                             std::to_string(count) + " is more than the file's data can hold");
         }
     }
 }
@@ -473,7 +518,15 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
     reader->SetReaderErrorObserver(messages.command());
     messages.watch(reader->GetExecutive());
     reader->SetFileName(path.c_str());
-    reader->Update();
+    try
+    {
+        reader->Update();
+    }
+    catch (const std::bad_alloc&)
+    {
+        throw FatalError(path + ": truncated or corrupted: VTK ran out of memory reading it "
+                                "(a count in the file is too large)");
+    }
     if (!messages.empty() || reader->GetErrorCode() != 0)
     {
         throw FatalError(path + ": truncated or corrupted: " +
