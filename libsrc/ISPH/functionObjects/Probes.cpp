@@ -1,9 +1,12 @@
 #include "ISPH/functionObjects/Probes.hpp"
 
+#include "ISPH/case/Case.hpp"
+#include "ISPH/case/Domain.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace ISPH
 {
@@ -23,6 +26,22 @@ Probes::Probes(const FunctionObjectSetup& setup)
     if (points_.empty())
     {
         setup.dict.error("points", "give at least one point, e.g. points ((1 0.1));");
+    }
+    // A point outside the domain would sample nothing, and always the same nothing.
+    if (setup.runCase.exists("constant/domain"))
+    {
+        const Domain domain = Domain::read(setup.runCase.readDict("constant/domain"));
+        for (const vector& r : points_)
+        {
+            if (!domain.contains(r.x, r.z))
+            {
+                std::ostringstream message;
+                message << "point (" << r.x << " " << r.z
+                        << ") lies outside the domain of constant/domain, (" << domain.min.x << " "
+                        << domain.min.z << ") to (" << domain.max.x << " " << domain.max.z << ")";
+                setup.dict.error("points", message.str());
+            }
+        }
     }
     std::string columns = "time [s]";
     for (const vector& r : points_)
