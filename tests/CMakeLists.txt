@@ -19,7 +19,8 @@ if(ISPH_VERIFICATION_TESTS)
     target_compile_definitions(verificationTests PRIVATE
         ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         ISPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    add_dependencies(verificationTests blockParticles ispHMudFoam isphDictionary)
+    add_dependencies(verificationTests blockParticles ispHMudFoam isphDictionary waveProbes massTransport
+                     waveMudTheory)
     # One thread per solver run: ctest runs two tests at a time on the 2-core machines.
     gtest_discover_tests(verificationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification TIMEOUT 900
                          ENVIRONMENT "OMP_NUM_THREADS=1")

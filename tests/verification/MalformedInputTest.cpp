@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 struct Malformed
 {
     std::string name;        ///< test name
-    std::string application; ///< blockParticles (run on the bare case) or ispHMudFoam
+    std::string application; ///< blockParticles runs on the bare case, the others after it
     std::function<void(TutorialCase&)> edit;
     std::vector<std::string> expected; ///< parts of the log, each must appear
     std::string arguments = "";        ///< command line ("{case}": the case); default -case {case}
@@ -504,6 +504,25 @@ std::vector<Malformed> catalogue()
          particles([](ParticleSet& set) { set.p[11] = std::numeric_limits<scalar>::infinity(); }),
          {"0/particles.vtp: particle", "array p is not a finite number"}},
 
+        // The other applications.
+        {"DictionaryEntryMissing",
+         "isphDictionary",
+         {},
+         {"/system/controlDict:1: keyword 'nope' not found"},
+         "-case '{case}' system/controlDict -entry nope"},
+        {"WaveProbesWithoutData",
+         "waveProbes",
+         {},
+         {"no surfaceElevation data under /", "/postProcessing"}},
+        {"MassTransportWithOneTime",
+         "massTransport",
+         {},
+         {"fewer than two time folders with particles.vtp in /"}},
+        {"WaveMudTheoryWithOnePhase",
+         "waveMudTheory",
+         {},
+         {"/constant/transportProperties: the wave-mud theory needs two phases, found 1"}},
+
         // Command lines.
         {"StrayArgument",
          foam,
@@ -563,7 +582,7 @@ TEST_P(MalformedInput, FailsNamingTheFileAndLeavesNothingWritten)
 {
     const Malformed& input = GetParam();
     TutorialCase tutorial("verification/hydrostaticTank");
-    if (input.application == "ispHMudFoam")
+    if (input.application != "blockParticles")
     {
         ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
         fs::remove(tutorial.path("log.blockParticles"));
