@@ -114,28 +114,30 @@ std::vector<std::string> readPatchNames(vtkFieldData* fieldData, const std::stri
     return names;
 }
 
-/// VTK's output window while a VtkMessages lives: it hands the messages of objects that
-/// nobody watches (VTK's internal parser and compressor) to it instead of printing them.
+/// VTK's output window while a VtkMessages lives: it hands the errors of objects that nobody
+/// watches (VTK's internal parser and compressor) to it and drops the rest, instead of
+/// printing them.
 class CapturingOutputWindow : public vtkOutputWindow
 {
 public:
     static CapturingOutputWindow* New();
-    vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow) void DisplayText(const char* text) override
+    void DisplayErrorText(const char* text) override
     {
         if (sink && text)
         {
             sink(text);
         }
     }
+    void DisplayText(const char*) override {}
     std::function<void(const char*)> sink;
 };
 vtkStandardNewMacro(CapturingOutputWindow);
 
-/// Collects VTK's errors and warnings of one read or write instead of letting VTK print them
-/// (its output window writes several coloured lines per problem); the first one becomes part
-/// of the suite's one-line message. The objects of the read or write are watched (VTK prints
-/// nothing for an object with an observer of its errors), and VTK's output window is replaced
-/// while it lives for those that cannot be.
+/// Collects VTK's errors of one read or write instead of letting VTK print them (its output
+/// window writes several coloured lines per problem); the first one becomes part of the
+/// suite's one-line message. Its warnings are dropped (they do not fail a read). The objects of the
+/// read or write are watched (VTK prints nothing for an object with an observer of its errors), and
+/// VTK's output window is replaced while it lives for those that cannot be.
 class VtkMessages
 {
 public:
@@ -160,13 +162,13 @@ public:
     VtkMessages(const VtkMessages&) = delete;
     VtkMessages& operator=(const VtkMessages&) = delete;
 
-    /// Sends the errors and warnings of `object` here.
+    /// Sends the errors of `object` here and silences its warnings.
     void watch(vtkObject* object)
     {
         if (object)
         {
             object->AddObserver(vtkCommand::ErrorEvent, command_);
-            object->AddObserver(vtkCommand::WarningEvent, command_);
+            object->AddObserver(vtkCommand::WarningEvent, ignore_);
         }
     }
     vtkCommand* command() { return command_; }
@@ -212,6 +214,7 @@ private:
     vtkNew<CapturingOutputWindow> window_;
     std::string first_;
     vtkNew<vtkCallbackCommand> command_;
+    vtkNew<vtkCallbackCommand> ignore_; // no callback: the event is taken and dropped
 };
 
 /// Checks the appended binary data of a VTK XML file against the file before VTK reads it.
