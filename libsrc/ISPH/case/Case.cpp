@@ -38,6 +38,12 @@ TimeControl TimeControl::read(const Dictionary& dict)
     {
         dict.error("writeInterval", "must be a whole number of steps with writeControl timeStep");
     }
+    if (dict.found("progressInterval") && !(dict.get<scalar>("progressInterval") >= 0))
+    {
+        dict.error("progressInterval",
+                   "must not be negative (wall-clock seconds between progress lines; 0 "
+                   "prints every step)");
+    }
     if (t.timePrecision < 1 || t.timePrecision > 17)
     {
         dict.error("timePrecision", "must be between 1 and 17");
@@ -61,6 +67,14 @@ TimeControl TimeControl::read(const Dictionary& dict)
         while (!distinct(t.timePrecision) && t.timePrecision < 17)
         {
             ++t.timePrecision;
+        }
+        if (!distinct(t.timePrecision))
+        {
+            dict.error("writeInterval", "is too small for the times of the run: two write times "
+                                        "near endTime " +
+                                            formatScalar(t.endTime) +
+                                            " would share a folder name even with "
+                                            "timePrecision 17");
         }
         if (t.timePrecision != given)
         {

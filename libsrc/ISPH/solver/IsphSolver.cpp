@@ -5,6 +5,7 @@
 #include "ISPH/boundaries/Periodicity.hpp"
 #include "ISPH/case/WriteSchedule.hpp"
 #include "ISPH/core/Error.hpp"
+#include "ISPH/core/KillPoint.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
 #include "ISPH/sph/InterfaceColour.hpp"
@@ -230,7 +231,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     time_ = start.value;
     // The step count continues with the restart: what happens every N steps (reordering,
     // function objects) happens at the same steps as in an uninterrupted run.
-    particles_ = readParticles(runCase.path(start.name + "/particles.vtp"), &time_, &stepIndex_);
+    startFile_ = runCase.path(start.name + "/particles.vtp");
+    particles_ = readParticles(startFile_, &time_, &stepIndex_);
     checkStartState(particles_, domain_, phases_, runCase.path(start.name + "/particles.vtp"));
     fields_.resize(particles_.size());
     scratch_.resize(particles_.size());
@@ -610,6 +612,7 @@ void IsphSolver::step(scalar dt)
         }
     }
     projection(dt);
+    killPoint("midStep"); // the kill tests: the step's state lost
     incompressibilityCorrection(dt);
     models_->correctVelocity(context);
     {
@@ -621,6 +624,44 @@ void IsphSolver::step(scalar dt)
     ++stepIndex_;
     checkState();
     report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
+}
+
+void IsphSolver::completeStartFile() const
+{
+    const std::size_t n = particles_.size();
+    if (readParticleArray(startFile_, "freeSurface").size() == n &&
+        readParticleArray(startFile_, "numberDensity").size() == n)
+    {
+        return;
+    }
+    // The start state as the first step sees it, on copies (the run's particles, list and
+    // fields are untouched, and so is the run).
+    ParticleSet state = particles_;
+    NeighbourList neighbours(domain_, discretisation_.table());
+    neighbours.setGradientScale(discretisation_.gradientScale());
+    neighbours.build(state);
+    ParticleFields fields;
+    fields.resize(n);
+    computeNumberDensity(neighbours, discretisation_.table(), discretisation_.sigma0(), state,
+                         fields.sigma);
+    if (freeSurface_)
+    {
+        freeSurface_->detect(neighbours, state, fields);
+    }
+    std::vector<scalar> surface(fields.freeSurface.begin(), fields.freeSurface.end());
+    try
+    {
+        scalar time = time_;
+        long timeIndex = stepIndex_;
+        const ParticleSet stored = readParticles(startFile_, &time, &timeIndex);
+        writeParticles(startFile_, stored, time,
+                       {{"freeSurface", &surface}, {"numberDensity", &fields.sigma}}, timeIndex);
+    }
+    catch (const FatalError& error)
+    {
+        std::cerr << "Warning: " << startFile_ << " keeps the particle state only: " << error.what()
+                  << "\n";
+    }
 }
 
 void IsphSolver::checkState() const
@@ -654,7 +695,8 @@ void IsphSolver::write()
     auto timer = report_.time(stages_.output);
     const std::string name = case_.timeName(time_);
     std::filesystem::create_directories(case_.path(name));
-    output_ = particles_; // reuses the arrays of the last write
+    killPoint("timeFolderCreated"); // the kill tests: a time folder without particles.vtp
+    output_ = particles_;           // reuses the arrays of the last write
     extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
     std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
@@ -676,7 +718,9 @@ void IsphSolver::write()
         arrays.push_back({"colour", &fields_.colour});
     }
     writeParticles(case_.path(name + "/particles.vtp"), output_, time_, arrays, stepIndex_);
+    killPoint("beforeCollection"); // the kill tests: particles.pvd without the new folder
     writeCollection(case_.root());
+    killPoint("beforeFunctionsWrite");
     functions_->write();
     log_ << "Wrote time " << name << std::endl;
 }
@@ -693,6 +737,7 @@ void IsphSolver::run(long stepLimit)
              << "): nothing to do; raise endTime in system/controlDict to continue\n";
         return;
     }
+    completeStartFile();
     stopRequested = false;
     auto previousInt = std::signal(SIGINT, onSignal);
     auto previousTerm = std::signal(SIGTERM, onSignal);
