@@ -298,6 +298,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
                 bottom = std::min(bottom, particles_.z[i]);
             }
         }
+        latticeStiffness_ = latticeStiffnessSummary(discretisation_);
         const std::string lattice =
             latticeStabilityWarning(discretisation_, mag(g_) * std::max(top - bottom, 0.0));
         if (!lattice.empty())
@@ -333,13 +334,19 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
 scalar IsphSolver::nextDeltaT() const
 {
     scalar u2 = 0;
+    scalar pressureOverRho = 0;
     const auto n = static_cast<long>(particles_.size());
-#pragma omp parallel for reduction(max : u2)
+#pragma omp parallel for reduction(max : u2, pressureOverRho)
     for (long i = 0; i < n; ++i)
     {
+        if (particles_.kind[i] == ParticleKind::fluid)
+        {
+            pressureOverRho = std::max(pressureOverRho, particles_.p[i] / particles_.rho[i]);
+        }
         u2 = std::max(u2, particles_.u[i] * particles_.u[i] + particles_.w[i] * particles_.w[i]);
     }
-    return timeStep_.deltaT(std::sqrt(u2), nuMax_, mag(g_), domain_.dp);
+    return timeStep_.deltaT(std::sqrt(u2), nuMax_, mag(g_), domain_.dp,
+                            latticeFrequency(latticeStiffness_, pressureOverRho, domain_.dp));
 }
 
 void IsphSolver::setViscosity()

@@ -21,6 +21,7 @@
 #include "ISPH/rheology/Rheology.hpp"
 #include "ISPH/solver/TimeStepControl.hpp"
 #include "ISPH/sph/Discretisation.hpp"
+#include "ISPH/sph/LatticeStiffness.hpp"
 #include "ISPH/viscous/ImplicitViscosity.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 
@@ -92,6 +93,7 @@ private:
     vector g_;
     Domain domain_;
     Discretisation discretisation_;
+    LatticeStiffness latticeStiffness_; // of the kernel: the time step's lattice limit
     ParticleSet particles_;
     ParticleFields fields_;
     StepScratch scratch_;

@@ -11,7 +11,8 @@ TimeStepControl::TimeStepControl(const Dictionary& dict, scalar deltaT, bool vis
     : adjust_(dict.getOrDefault<bool>("adjustTimeStep", true)), viscousLimit_(viscousLimit),
       fixed_(deltaT), maxCo_(dict.getOrDefault<scalar>("maxCo", 0.1)),
       viscousNumber_(dict.getOrDefault<scalar>("viscousNumber", 0.1)),
-      maxDeltaT_(dict.getOrDefault<scalar>("maxDeltaT", deltaT))
+      maxDeltaT_(dict.getOrDefault<scalar>("maxDeltaT", deltaT)),
+      maxLatticeNumber_(dict.getOrDefault<scalar>("maxLatticeNumber", 1.0))
 {
     if (!(maxCo_ > 0 && maxCo_ <= 1))
     {
@@ -25,9 +26,15 @@ TimeStepControl::TimeStepControl(const Dictionary& dict, scalar deltaT, bool vis
     {
         dict.error("maxDeltaT", "must be positive");
     }
+    if (!(maxLatticeNumber_ > 0 && maxLatticeNumber_ < std::sqrt(2.0)))
+    {
+        dict.error("maxLatticeNumber", "omega dt of the lattice's stiffest mode must lie in "
+                                       "(0, 1.414): the step is unstable above sqrt(2) (about 1)");
+    }
 }
 
-scalar TimeStepControl::deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp) const
+scalar TimeStepControl::deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp,
+                               scalar latticeFrequency) const
 {
     if (!adjust_)
     {
@@ -45,7 +52,9 @@ scalar TimeStepControl::deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp
     }
     const scalar viscous = viscousLimit_ && nuMax > 0 ? viscousNumber_ * dp * dp / nuMax
                                                       : std::numeric_limits<scalar>::max();
-    return std::min({movement, viscous, maxDeltaT_});
+    const scalar lattice = latticeFrequency > 0 ? maxLatticeNumber_ / latticeFrequency
+                                                : std::numeric_limits<scalar>::max();
+    return std::min({movement, viscous, lattice, maxDeltaT_});
 }
 
 } // namespace ISPH

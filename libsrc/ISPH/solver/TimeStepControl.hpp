@@ -5,7 +5,11 @@
 // taken with the body force included, U dt + |g| dt^2 / 2 <= maxCo L0, so that a fluid
 // starting at rest (U_max = 0) still gets a bounded first step. With an implicit viscous step
 // (isphSchemes `viscosity implicit`, viscous/ImplicitViscosity.hpp) the viscous limit is
-// dropped. Without adjustTimeStep the step is controlDict's deltaT.
+// dropped. The pressure gradient's lattice term is a stiffness (sph/LatticeStiffness.hpp): its
+// stiffest shear mode oscillates at omega = sqrt(K_max P_max / rho) / dp, and the step keeps
+// omega dt <= maxLatticeNumber (1 by default; the predictor-corrector of the step is unstable
+// above sqrt(2) for such a mode: the dam break at a/200 with dt = 1e-3 s blew up at step 4).
+// Without adjustTimeStep the step is controlDict's deltaT.
 
 #include "ISPH/dictionary/Dictionary.hpp"
 
@@ -19,8 +23,10 @@ public:
     TimeStepControl(const Dictionary& controlDict, scalar deltaT, bool viscousLimit = true);
 
     /// The step for the largest particle speed uMax, largest kinematic viscosity nuMax,
-    /// body force magnitude gMag and particle spacing dp.
-    scalar deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp) const;
+    /// body force magnitude gMag, particle spacing dp and the lattice frequency omega (1/s,
+    /// latticeFrequency of sph/LatticeStiffness.hpp; 0: no limit).
+    scalar deltaT(scalar uMax, scalar nuMax, scalar gMag, scalar dp,
+                  scalar latticeFrequency = 0) const;
 
     bool adjustable() const { return adjust_; }
 
@@ -31,6 +37,7 @@ private:
     scalar maxCo_;
     scalar viscousNumber_;
     scalar maxDeltaT_;
+    scalar maxLatticeNumber_;
 };
 
 } // namespace ISPH

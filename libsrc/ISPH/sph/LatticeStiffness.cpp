@@ -1,5 +1,6 @@
 #include "ISPH/sph/LatticeStiffness.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -55,6 +56,7 @@ LatticeStiffness latticeStiffnessSummary(const Discretisation& discretisation)
             const scalar length = std::sqrt(k.x * k.x + k.z * k.z);
             const vector e{-k.z / length, k.x / length}; // transverse: no divergence
             const scalar K = latticeStiffness(discretisation, k, e);
+            result.maximum = std::max(result.maximum, K);
             if (K < result.minimum)
             {
                 result.minimum = K;
@@ -75,6 +77,11 @@ LatticeStiffness latticeStiffnessSummary(const Discretisation& discretisation)
 scalar latticeGrowthRate(const LatticeStiffness& stiffness, scalar pressureOverRho, scalar dp)
 {
     return stiffness.minimum < 0 ? std::sqrt(-stiffness.minimum * pressureOverRho) / dp : 0.0;
+}
+
+scalar latticeFrequency(const LatticeStiffness& stiffness, scalar pressureOverRho, scalar dp)
+{
+    return std::sqrt(std::max(stiffness.maximum * pressureOverRho, 0.0)) / dp;
 }
 
 std::string latticeStabilityWarning(const Discretisation& discretisation, scalar pressureOverRho)

@@ -36,6 +36,7 @@ scalar latticeStiffness(const Discretisation& discretisation, vector waveNumber,
 /// moduli K / |k|^2 at |k| = 0.05 per dp.
 struct LatticeStiffness
 {
+    scalar maximum = 0; // the stiffest shear mode: the lattice's time-step limit
     scalar minimum = 0;
     vector minimumWaveNumber; // radians per dp
     vector minimumDirection;
@@ -48,6 +49,11 @@ LatticeStiffness latticeStiffnessSummary(const Discretisation& discretisation);
 /// The e-folding rate (1/s) of the least stiff mode at the pressure P = rho * pressureOverRho,
 /// 0 when the lattice is stable (minimum >= 0).
 scalar latticeGrowthRate(const LatticeStiffness& stiffness, scalar pressureOverRho, scalar dp);
+
+/// The frequency (1/s) of the stiffest shear mode at the pressure P = rho * pressureOverRho,
+/// sqrt(maximum P / rho) / dp: the solver's step keeps dt times it below controlDict's
+/// maxLatticeNumber (TimeStepControl).
+scalar latticeFrequency(const LatticeStiffness& stiffness, scalar pressureOverRho, scalar dp);
 
 /// For a kernel whose lattice is unstable, the start-up warning (the kernel, its least stiff
 /// mode, and the e-folding time at the pressure rho * pressureOverRho when that is > 0); empty

@@ -27,6 +27,7 @@
 #include "ISPH/sph/Discretisation.hpp"
 #include "ISPH/sph/InterParticleAverage.hpp"
 #include "ISPH/sph/InterfaceColour.hpp"
+#include "ISPH/sph/LatticeStiffness.hpp"
 #include "ISPH/viscous/LaminarViscosity.hpp"
 #include "LatticePatch.hpp"
 
@@ -483,7 +484,8 @@ TEST(OperatorMomentum, CollisionConservesMomentumAcrossPhases)
 //    dt = sqrt(2 maxCo dp / |g|) = 0.0143 s would exceed maxDeltaT, so it is checked with
 //    maxDeltaT 1 s;
 //  - viscous (U = 0, |g| = 9.81, nu = 0.02 m^2/s): viscousNumber dp^2 / nu = 5e-4 s;
-//  - maxDeltaT (U = 0.01 m/s, g = 0, nu = 1e-6): 2e-3 s.
+//  - maxDeltaT (U = 0.01 m/s, g = 0, nu = 1e-6): 2e-3 s;
+//  - the lattice limit maxLatticeNumber / omega (sph/LatticeStiffness.hpp).
 TEST(OperatorTimeStep, EachLimitActsInItsRegime)
 {
     const TimeStepControl control(
@@ -515,6 +517,26 @@ TEST(OperatorTimeStep, EachLimitActsInItsRegime)
                                "system/controlDict"),
         1e-4, false);
     EXPECT_EQ(implicit.deltaT(0, 0.02, 9.81, dp), 2e-3);
+
+    // The lattice limit omega dt <= maxLatticeNumber (1 by default): the stiffest shear mode
+    // of the tutorials' kernel at the bottom of the dam break's column at a/200 (P/rho =
+    // 9.81 * 0.292 m^2/s^2, dp = 0.73 mm) is omega = 1.8e3 1/s, so dt = 5.5e-4 s < maxDeltaT.
+    const Discretisation discretisation(
+        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), 7.3e-4);
+    const scalar omega =
+        latticeFrequency(latticeStiffnessSummary(discretisation), 9.81 * 0.292, 7.3e-4);
+    EXPECT_NEAR(omega, 1.8e3, 0.05e3);
+    EXPECT_NEAR(control.deltaT(0, 1e-6, 9.81, 7.3e-4, omega), 1 / omega, 1e-12 / omega);
+    const TimeStepControl half(
+        Dictionary::readString("maxCo 0.1; maxDeltaT 2e-3; maxLatticeNumber 0.5;",
+                               "system/controlDict"),
+        1e-4);
+    EXPECT_NEAR(half.deltaT(0, 1e-6, 9.81, 7.3e-4, omega), 0.5 / omega, 1e-12 / omega);
+    // At rest without pressure (omega = 0) there is no lattice limit.
+    EXPECT_EQ(control.deltaT(0.01, 1e-6, 0, dp, 0), 2e-3);
+    EXPECT_THROW(TimeStepControl(
+                     Dictionary::readString("maxLatticeNumber 1.5;", "system/controlDict"), 1e-4),
+                 FatalError);
 }
 
 // adjustTimeStep no: deltaT is controlDict's deltaT (3e-4 s) whatever the flow.
