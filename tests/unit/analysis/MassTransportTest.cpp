@@ -66,17 +66,24 @@ fs::path writeDriftingCase(const std::string& name)
     return dir;
 }
 
-} // namespace
-
-TEST(MassTransport, RecoversKnownDriftProfile)
+/// The window of the synthetic cases: whole periods of T over 0.1 <= x <= 0.3 m, 0.02 m bins.
+MassTransportOptions driftWindow(const fs::path& dir)
 {
-    const fs::path dir = writeDriftingCase("massTransport");
     MassTransportOptions options;
     options.caseDir = dir.string();
     options.window.period = T;
     options.dz = 0.02;
     options.window.xMin = 0.1;
     options.window.xMax = 0.3;
+    return options;
+}
+
+} // namespace
+
+TEST(MassTransport, RecoversKnownDriftProfile)
+{
+    const fs::path dir = writeDriftingCase("massTransport");
+    MassTransportOptions options = driftWindow(dir);
     const MassTransportProfile p = runMassTransport(options);
     EXPECT_EQ(p.periods, 3);
     EXPECT_NEAR(p.ta, 0, 1e-12);
@@ -171,12 +178,7 @@ fs::path writeDriftingTracks(const std::string& name)
 TEST(MassTransport, ReadsParticleTracksJoiningRestarts)
 {
     const fs::path dir = writeDriftingTracks("massTransportTracks");
-    MassTransportOptions options;
-    options.caseDir = dir.string();
-    options.window.period = T;
-    options.dz = 0.02;
-    options.window.xMin = 0.1;
-    options.window.xMax = 0.3;
+    MassTransportOptions options = driftWindow(dir);
     const MassTransportProfile p = runMassTransport(options);
     EXPECT_EQ(p.source, (dir / "postProcessing/mudTracks").string());
     EXPECT_EQ(p.periods, 3);
