@@ -5,9 +5,8 @@
 // Martin & Moyce (1952), mean and largest over 0.83 <= T <= 2.5. It asserts nothing.
 //   damBreakTimeToSolution [N = 50] [solver = BoomerAMG | BiCGSTAB]
 
+#include "CaseMeasures.hpp"
 #include "ISPH/core/Error.hpp"
-#include "ISPH/io/ParticleIO.hpp"
-#include "ISPH/theory/DamBreak.hpp"
 #include "TutorialCase.hpp"
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include <string>
 
 using namespace ISPH;
+using namespace ISPH::testing;
 
 int main(int argc, char** argv)
 {
@@ -52,44 +52,16 @@ int main(int argc, char** argv)
         }
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        scalar sum = 0, largest = 0;
-        int count = 0;
-        std::size_t particles = 0;
-        for (const auto& folder : tutorial.times())
-        {
-            scalar t = 0;
-            const ParticleSet state =
-                readParticles(tutorial.path(folder.name + "/particles.vtp"), &t);
-            particles = state.size();
-            const scalar T = t * scale;
-            if (T < 0.832 || T > 2.5)
-            {
-                continue;
-            }
-            scalar front = 0;
-            for (std::size_t i = 0; i < state.size(); ++i)
-            {
-                if (state.kind[i] == ParticleKind::fluid)
-                {
-                    front = std::max(front, state.x[i]);
-                }
-            }
-            const scalar error = front / a / martinMoyceSurgeFront(T) - 1;
-            sum += std::abs(error);
-            largest = std::max(largest, std::abs(error));
-            ++count;
-        }
+        const SurgeFrontError front = surgeFrontError(surgeFront(tutorial, a, g));
         const std::string log = tutorial.log("ispHMudFoam");
-        const auto steps = log.find("steps                = ");
         std::printf("dam break to T = 8.86, dp = a/%d (%zu particles), %s, OMP_NUM_THREADS=%s: "
-                    "%.1f s of wall time (%s steps); surge front vs Martin & Moyce over "
+                    "%.1f s of wall time (%ld steps); surge front vs Martin & Moyce over "
                     "0.83 <= T <= 2.5: mean |error| %.1f%%, largest %.1f%% (%d times)\n",
-                    across, particles, solver.c_str(),
+                    across, static_cast<std::size_t>(summaryValue(log, "particles")),
+                    solver.c_str(),
                     std::getenv("OMP_NUM_THREADS") ? std::getenv("OMP_NUM_THREADS") : "unset", wall,
-                    steps == std::string::npos
-                        ? "?"
-                        : log.substr(steps + 23, log.find('\n', steps) - steps - 23).c_str(),
-                    100 * sum / std::max(count, 1), 100 * largest, count);
+                    static_cast<long>(summaryValue(log, "steps")), 100 * front.mean,
+                    100 * front.largest, front.times);
     }
     catch (const std::exception& error)
     {

@@ -1,8 +1,9 @@
 #pragma once
 // What the tutorial-based solver tests share: running a case as a user would (blockParticles,
-// then ispHMudFoam), reading a time folder back, the error of a velocity profile and the
-// figures of the run summary.
+// then ispHMudFoam), reading a time folder back and the error of a velocity profile (the
+// figures of the run summary and the other measures: CaseMeasures.hpp).
 
+#include "CaseMeasures.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "TutorialCase.hpp"
 
@@ -44,16 +45,6 @@ template <class Exact> scalar maxVelocityError(const ParticleSet& particles, Exa
         }
     }
     return error;
-}
-
-/// A number of ispHMudFoam's run summary, e.g. summaryValue(log, "wall time") (s) or
-/// summaryValue(log, "steps"); 0 when absent.
-inline double summaryValue(const std::string& log, const std::string& name)
-{
-    const std::string key =
-        name + std::string(21 - std::min<std::size_t>(21, name.size()), ' ') + "= ";
-    const auto at = log.find(key);
-    return at == std::string::npos ? 0.0 : std::atof(log.c_str() + at + key.size());
 }
 
 /// Largest difference of positions and velocities between two states, matched by id.

@@ -54,6 +54,14 @@ public:
         dictionary.write();
     }
 
+    /// As set(), but an absent entry is created (with the absent sub-dictionaries on its path).
+    void add(const std::string& file, const std::string& entry, const std::string& value)
+    {
+        DictionaryFile dictionary(path(file));
+        dictionary.add(entry, value);
+        dictionary.write();
+    }
+
     /// Removes the entry of `file` named by a dotted path (every occurrence of it).
     void remove(const std::string& file, const std::string& entry)
     {

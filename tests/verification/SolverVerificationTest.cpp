@@ -20,10 +20,13 @@
 #include <vector>
 
 using namespace ISPH;
+using ISPH::testing::hydrostaticErrors;
 using ISPH::testing::maxVelocityError;
 using ISPH::testing::readTime;
 using ISPH::testing::runCase;
 using ISPH::testing::summaryValue;
+using ISPH::testing::surgeFront;
+using ISPH::testing::taylorGreenEnergyDecayRate;
 using ISPH::testing::TutorialCase;
 
 namespace
@@ -56,44 +59,7 @@ TEST(SolverVerification, HydrostaticTankStaysAtRest)
     ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
     const scalar H = 0.2, dp = 0.01, rho = 1000, g = 9.81;
     const ParticleSet particles = readTime(tutorial, "3");
-    scalar top = -1;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] == ParticleKind::fluid)
-        {
-            top = std::max(top, particles.z[i]);
-        }
-    }
-    scalar levelSum = 0, levelSquares = 0, maxSpeed = 0;
-    int surface = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] != ParticleKind::fluid)
-        {
-            continue;
-        }
-        maxSpeed = std::max(maxSpeed, std::hypot(particles.u[i], particles.w[i]));
-        if (particles.z[i] > top - 0.5 * dp)
-        {
-            levelSum += particles.z[i];
-            levelSquares += particles.z[i] * particles.z[i];
-            ++surface;
-        }
-    }
-    const scalar eta = levelSum / surface;
-    const scalar levelRms = std::sqrt(std::max(0.0, levelSquares / surface - eta * eta));
-    scalar squares = 0;
-    int interior = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] == ParticleKind::fluid && particles.z[i] < eta - 2 * dp)
-        {
-            const scalar exact = rho * g * (eta - particles.z[i]);
-            squares += (particles.p[i] - exact) * (particles.p[i] - exact);
-            ++interior;
-        }
-    }
-    const scalar pressureError = std::sqrt(squares / interior) / (rho * g * H);
+    const auto [pressureError, levelRms, maxSpeed] = hydrostaticErrors(particles, H, dp, rho, g);
     std::printf("hydrostatic tank at t = 3 s: pressure L2 error %.2e rho g H, surface RMS %.3f dp, "
                 "max |u| %.2e m/s (limit %.2e)\n",
                 pressureError, levelRms / dp, maxSpeed, 1e-3 * std::sqrt(g * H));
@@ -160,57 +126,12 @@ TEST(SolverVerification, TaylorGreenEnergyDecay)
 {
     TutorialCase tutorial("verification/taylorGreen");
     ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
-    scalar st = 0, sy = 0, stt = 0, sty = 0;
-    int n = 0;
-    scalar energy0 = 0;
-    for (const auto& folder : tutorial.times())
-    {
-        scalar t = 0;
-        const ParticleSet particles = readTime(tutorial, folder.name, &t);
-        // Energy per unit mass (the solver sets the masses from the kernel at its start).
-        scalar energy = 0, mass = 0;
-        for (std::size_t i = 0; i < particles.size(); ++i)
-        {
-            energy += 0.5 * particles.mass[i] *
-                      (particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
-            mass += particles.mass[i];
-        }
-        energy /= mass;
-        energy0 = n == 0 ? energy : energy0;
-        const scalar y = std::log(energy / energy0);
-        st += t;
-        sy += y;
-        stt += t * t;
-        sty += t * y;
-        ++n;
-    }
+    const auto [rate, n] = taylorGreenEnergyDecayRate(tutorial);
     ASSERT_GE(n, 20);
-    const scalar rate = -(n * sty - st * sy) / (n * stt - st * st);
     const scalar exact = -std::log(taylorGreenEnergyDecay(1.0, 1.0, 0.01));
     std::printf("Taylor-Green: energy decay rate %.4f, exact %.4f (error %.2f%%)\n", rate, exact,
                 100 * (rate - exact) / exact);
     EXPECT_NEAR(rate, exact, 0.02 * exact);
-}
-
-/// Front x/a of the dam break, every written time with its T = t sqrt(2 g / a).
-std::vector<std::pair<scalar, scalar>> surgeFront(const TutorialCase& tutorial, scalar a)
-{
-    std::vector<std::pair<scalar, scalar>> front;
-    for (const auto& folder : tutorial.times())
-    {
-        scalar t = 0;
-        const ParticleSet particles = readTime(tutorial, folder.name, &t);
-        scalar x = 0;
-        for (std::size_t i = 0; i < particles.size(); ++i)
-        {
-            if (particles.kind[i] == ParticleKind::fluid)
-            {
-                x = std::max(x, particles.x[i]);
-            }
-        }
-        front.emplace_back(t * std::sqrt(2 * 9.81 / a), x / a);
-    }
-    return front;
 }
 
 // Dam break (a = 0.146 m, dp = a/20): the run stays stable through the impact on the far wall
