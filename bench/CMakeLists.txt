@@ -13,3 +13,4 @@ endfunction()
 isph_benchmark(damBreakBench)           # particle-steps/s, two pressure solvers
 isph_benchmark(damBreakTimeToSolution)  # wall time to T = 8.86 and the front error
 isph_benchmark(standingWaveAnalysis)     # period, decay and energy of the standing-wave tutorial
+isph_benchmark(speedVsError)            # error against wall time of the verification cases

@@ -1,0 +1,586 @@
+// Speed against error: for each case (a verification tutorial, the dictionary edits of each
+// setting, its resolutions and how its error against its reference is measured), every
+// (resolution x setting) run as a user runs it (blockParticles, then ispHMudFoam on a copy of
+// the tutorial), with particles, steps, wall time, particle-steps/s, mean PPE iterations and
+// the error recorded. Writes bench/results/<case>.csv, bench/results/<case>.png (error against
+// wall time, log-log, the Pareto front labelled by setting; its gnuplot script <case>.gp
+// beside it) and bench/RESULTS.md (the fastest setting per error level, the machine). It
+// measures, it asserts nothing.
+//   speedVsError [--quick] [--case NAME]... [--jobs N] [--threads N] [--output DIR] [--list]
+// --quick: each case at its three coarsest resolutions (a few minutes on 2 cores); without it
+// at every resolution. --jobs: runs at once (default 1); --threads: OMP_NUM_THREADS of each
+// run (default 1); --output: where results/ and RESULTS.md go (default the source's bench/).
+
+#include "SpeedVsError.hpp"
+#include "CaseMeasures.hpp"
+#include "ISPH/analysis/Gnuplot.hpp"
+#include "ISPH/core/Error.hpp"
+#include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/theory/StartupFlows.hpp"
+#include "ISPH/theory/TaylorGreen.hpp"
+#include "TutorialCase.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace ISPH;
+using ISPH::bench::SweepRun;
+using ISPH::testing::TutorialCase;
+
+namespace
+{
+
+/// A dictionary edit: the entry (a dotted path) of a case file set to `value` (created when
+/// absent), or removed when `value` is empty.
+struct Edit
+{
+    std::string file, entry, value;
+};
+
+struct Setting
+{
+    std::string name;
+    std::vector<Edit> edits;
+};
+
+/// A case of the sweep: the tutorial, the edits every run gets, the edits of a resolution,
+/// the settings and the error of a finished run against the case's reference.
+struct SweepCase
+{
+    std::string name, tutorial, reference, errorName;
+    std::string defaults;            // what the tutorial's own settings ("default") are
+    std::vector<scalar> resolutions; // dp, coarsest first; --quick runs the first three
+    std::vector<Edit> common;
+    std::function<std::vector<Edit>(scalar dp)> atResolution;
+    std::vector<Setting> settings;
+    std::function<scalar(const TutorialCase&, scalar dp)> error;
+};
+
+const std::string blockDict = "system/blockParticlesDict", control = "system/controlDict",
+                  solution = "system/isphSolution";
+
+// The settings that trade speed for accuracy, as edits of system/isphSolution and controlDict.
+Setting boomerAMG{
+    "BoomerAMG",
+    {{solution, "solvers.p.preconditioner", ""}, {solution, "solvers.p.solver", "BoomerAMG"}}};
+Setting biCGStab{"BiCGSTAB+Jacobi", {{solution, "solvers.p.solver", "BiCGSTAB"}}};
+Setting pTolerance(const std::string& tolerance)
+{
+    return {"p tol " + tolerance, {{solution, "solvers.p.tolerance", tolerance}}};
+}
+Setting pCorrTolerance(const std::string& tolerance)
+{
+    return {"pCorr tol " + tolerance, {{solution, "solvers.pCorr.tolerance", tolerance}}};
+}
+Setting correctors(int n)
+{
+    return {"nCorr " + std::to_string(n),
+            {{solution, "incompressibility.nCorrectors", std::to_string(n)}}};
+}
+/// maxCo, with the cap maxDeltaT (the tutorial's deltaT when not given) lifted, so that the
+/// Courant number (or the viscous number) sets the time step.
+Setting maxCo(const std::string& value)
+{
+    return {"maxCo " + value, {{control, "maxCo", value}, {control, "maxDeltaT", "1"}}};
+}
+
+std::vector<SweepCase> sweepCases()
+{
+    std::vector<SweepCase> cases;
+    const auto dpEdit = [](scalar dp) {
+        return std::vector<Edit>{{blockDict, "dp", formatScalar(dp)}};
+    };
+
+    // Water at rest (H = 0.2 m) for 1 s: the interior pressure against rho g (eta - z),
+    // L2 over rho g H (SolverVerification.HydrostaticTankStaysAtRest, there over 3 s).
+    cases.push_back({"hydrostaticTank",
+                     "verification/hydrostaticTank",
+                     "hydrostatic pressure rho g (eta - z), interior L2 error at t = 1 s",
+                     "pressure L2 error / (rho g H)",
+                     "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, maxCo 0.1, maxDeltaT 1e-3",
+                     {0.04, 0.02, 0.01, 0.005},
+                     {{control, "endTime", "1"}, {control, "writeInterval", "0.5"}},
+                     dpEdit,
+                     {{"default", {}},
+                      boomerAMG,
+                      pTolerance("1e-5"),
+                      pCorrTolerance("1e-1"),
+                      correctors(0),
+                      correctors(1),
+                      {"maxCo 0.2, maxDeltaT 2e-3",
+                       {{control, "maxCo", "0.2"}, {control, "maxDeltaT", "2e-3"}}}},
+                     [](const TutorialCase& tutorial, scalar dp)
+                     {
+                         return testing::hydrostaticErrors(
+                                    readParticles(tutorial.path("1/particles.vtp")), 0.2, dp)
+                             .pressure;
+                     }});
+
+    // Morris et al. (1997) start-up Poiseuille flow (L = 1 mm, nu = 1e-6, F = 1e-4): the
+    // L-infinity error of u at t = 0.1125 s over the steady maximum 1.25e-5 m/s
+    // (SolverVerification.PoiseuilleConvergesWithResolution); channel 10 dp long.
+    cases.push_back(
+        {"poiseuille",
+         "verification/poiseuille",
+         "Morris et al. (1997) start-up flow, L-inf error of u at t = 0.1125 s",
+         "max |u - u_exact| / 1.25e-5 m/s",
+         "p CG+Jacobi 1e-10 (the sweeps too), nCorr 1, viscousNumber 0.1, deltaT 1e-4",
+         {1e-3 / 10, 1e-3 / 20, 1e-3 / 40, 1e-3 / 60},
+         {{control, "endTime", "0.1125"}},
+         [](scalar dp)
+         {
+             return std::vector<Edit>{{blockDict, "dp", formatScalar(dp)},
+                                      {blockDict, "length", formatScalar(10 * dp)}};
+         },
+         {{"default", {}},
+          biCGStab,
+          boomerAMG,
+          pTolerance("1e-6"),
+          correctors(0),
+          correctors(3),
+          {"viscousNumber 0.2", {{control, "viscousNumber", "0.2"}, {control, "maxDeltaT", "1"}}}},
+         [](const TutorialCase& tutorial, scalar)
+         {
+             scalar t = 0;
+             const ParticleSet particles = readParticles(tutorial.path("0.1125/particles.vtp"), &t);
+             scalar error = 0;
+             for (std::size_t i = 0; i < particles.size(); ++i)
+             {
+                 if (particles.kind[i] == ParticleKind::fluid)
+                 {
+                     error = std::max(error, std::abs(particles.u[i] -
+                                                      poiseuilleStartupVelocity(particles.z[i], t,
+                                                                                1e-4, 1e-6, 1e-3)));
+                 }
+             }
+             return error / 1.25e-5;
+         }});
+
+    // Taylor-Green vortex at Re = 100 over 0 <= t <= 1: the kinetic-energy decay rate fitted
+    // over the written times against 4 nu k^2 (SolverVerification.TaylorGreenEnergyDecay).
+    cases.push_back({"taylorGreen",
+                     "verification/taylorGreen",
+                     "Taylor-Green vortex, Re = 100: energy decay rate against 4 nu k^2 over 0-1 s",
+                     "|decay rate / exact - 1|",
+                     "p CG+Jacobi 1e-10 (the sweeps too), nCorr 1, maxCo 0.1, viscousNumber 0.1, "
+                     "deltaT 2e-3, shifting",
+                     {1.0 / 20, 1.0 / 30, 1.0 / 40, 1.0 / 60},
+                     {},
+                     dpEdit,
+                     {{"default", {}},
+                      biCGStab,
+                      boomerAMG,
+                      pTolerance("1e-6"),
+                      correctors(0),
+                      correctors(3),
+                      maxCo("0.2"),
+                      maxCo("0.05")},
+                     [](const TutorialCase& tutorial, scalar)
+                     {
+                         const auto fit = testing::taylorGreenEnergyDecayRate(tutorial);
+                         const scalar exact = -std::log(taylorGreenEnergyDecay(1.0, 1.0, 0.01));
+                         return fit.times >= 10 ? std::abs(fit.rate / exact - 1) : NAN;
+                     }});
+
+    // Dam break (a = 0.146 m): the surge front against Martin & Moyce (1952), mean |error|
+    // over 0.83 <= T <= 2.5 (as bench/damBreakTimeToSolution), run to t = 0.22 s (T = 2.55).
+    const scalar a = 0.146;
+    cases.push_back({"damBreak",
+                     "verification/damBreak",
+                     "dam break surge front against Martin & Moyce (1952), 0.83 <= T <= 2.5",
+                     "mean |front / measured - 1|",
+                     "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, maxCo 0.1, maxDeltaT 1e-3, "
+                     "shifting",
+                     {a / 15, a / 20, a / 30, a / 40},
+                     {{control, "endTime", "0.22"}},
+                     dpEdit,
+                     {{"default", {}},
+                      boomerAMG,
+                      pTolerance("1e-5"),
+                      pCorrTolerance("1e-1"),
+                      correctors(0),
+                      correctors(1),
+                      maxCo("0.2")},
+                     [a](const TutorialCase& tutorial, scalar)
+                     {
+                         const auto error =
+                             testing::surgeFrontError(testing::surgeFront(tutorial, a));
+                         return error.times >= 5 ? error.mean : NAN;
+                     }});
+    return cases;
+}
+
+/// The line of a log that says why the run stopped (its last non-empty line).
+std::string lastLine(const std::string& log)
+{
+    std::istringstream in(log);
+    std::string line, last;
+    while (std::getline(in, line))
+    {
+        if (line.find_first_not_of(" \t") != std::string::npos)
+        {
+            last = line;
+        }
+    }
+    const auto first = last.find_first_not_of(" \t");
+    return last.substr(first == std::string::npos ? 0 : first, 160);
+}
+
+std::mutex caseMutex; // TutorialCase numbers its copies with a counter
+
+SweepRun runOne(const SweepCase& sweepCase, const Setting& setting, scalar dp)
+{
+    SweepRun run;
+    run.caseName = sweepCase.name;
+    run.setting = setting.name;
+    run.dp = dp;
+    std::unique_ptr<TutorialCase> tutorial;
+    {
+        std::lock_guard<std::mutex> lock(caseMutex);
+        tutorial = std::make_unique<TutorialCase>(sweepCase.tutorial);
+    }
+    try
+    {
+        std::vector<Edit> edits = sweepCase.common;
+        for (const Edit& edit : sweepCase.atResolution(dp))
+        {
+            edits.push_back(edit);
+        }
+        edits.insert(edits.end(), setting.edits.begin(), setting.edits.end());
+        edits.push_back({control, "progressInterval", "1e9"});
+        for (const Edit& edit : edits)
+        {
+            if (edit.value.empty())
+            {
+                tutorial->remove(edit.file, edit.entry);
+            }
+            else
+            {
+                tutorial->add(edit.file, edit.entry, edit.value);
+            }
+        }
+        if (tutorial->run("blockParticles") != 0)
+        {
+            run.status = "failed: blockParticles: " + lastLine(tutorial->log("blockParticles"));
+            return run;
+        }
+        const int status = tutorial->run("ispHMudFoam");
+        const std::string log = tutorial->log("ispHMudFoam");
+        run.particles = static_cast<long>(testing::summaryValue(log, "particles"));
+        run.steps = static_cast<long>(testing::summaryValue(log, "steps"));
+        run.wallSeconds = testing::summaryValue(log, "wall time");
+        run.meanPpeIterations = testing::summaryValue(log, "mean PPE iterations");
+        if (status != 0)
+        {
+            run.status = "failed: " + lastLine(log);
+            return run;
+        }
+        run.error = sweepCase.error(*tutorial, dp);
+        if (!std::isfinite(run.error))
+        {
+            run.status = "failed: no error (too few written times)";
+        }
+    }
+    catch (const std::exception& error)
+    {
+        run.status = std::string("failed: ") + error.what();
+    }
+    return run;
+}
+
+std::string commandOutput(const std::string& command)
+{
+    std::string text;
+    if (FILE* pipe = ::popen(command.c_str(), "r"))
+    {
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+        {
+            text += buffer;
+        }
+        ::pclose(pipe);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+        text.pop_back();
+    }
+    return text;
+}
+
+std::string cpuModel()
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("model name", 0) == 0)
+        {
+            return line.substr(line.find(':') + 2);
+        }
+    }
+    return "unknown";
+}
+
+std::string loadAverage()
+{
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    in >> one >> five >> fifteen;
+    return one + " " + five + " " + fifteen;
+}
+
+std::string nowUtc()
+{
+    const std::time_t now = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    return text;
+}
+
+std::string number(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
+
+std::string runsTable(const std::vector<SweepRun>& runs)
+{
+    std::ostringstream md;
+    md << "| setting | dp | particles | steps | PPE it/step | particle-steps | wall s | "
+          "particle-steps/s | error |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const SweepRun& r : runs)
+    {
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "| %s | %g | %ld | %ld | %.1f | %.3g | %.2f | %.3g | %s |\n",
+                      r.setting.c_str(), r.dp, r.particles, r.steps, r.meanPpeIterations,
+                      r.particleSteps(), r.wallSeconds, r.particleStepsPerSecond(),
+                      r.ok() ? number(r.error).c_str() : r.status.c_str());
+        md << line;
+    }
+    return md.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    bool quick = false, list = false;
+    int jobs = 1, threads = 1;
+    std::vector<std::string> only;
+    std::string output = std::string(ISPH_SOURCE_DIR) + "/bench";
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string argument = argv[i];
+            const auto value = [&]
+            {
+                if (i + 1 >= argc)
+                {
+                    throw FatalError(argument + " needs a value");
+                }
+                return std::string(argv[++i]);
+            };
+            if (argument == "--quick")
+            {
+                quick = true;
+            }
+            else if (argument == "--list")
+            {
+                list = true;
+            }
+            else if (argument == "--case")
+            {
+                only.push_back(value());
+            }
+            else if (argument == "--jobs")
+            {
+                jobs = std::max(1, std::atoi(value().c_str()));
+            }
+            else if (argument == "--threads")
+            {
+                threads = std::max(1, std::atoi(value().c_str()));
+            }
+            else if (argument == "--output")
+            {
+                output = value();
+            }
+            else
+            {
+                throw FatalError("usage: speedVsError [--quick] [--case NAME]... [--jobs N] "
+                                 "[--threads N] [--output DIR] [--list]");
+            }
+        }
+        std::vector<SweepCase> cases;
+        for (SweepCase& c : sweepCases())
+        {
+            if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end())
+            {
+                if (quick && c.resolutions.size() > 3)
+                {
+                    c.resolutions.resize(3);
+                }
+                cases.push_back(std::move(c));
+            }
+        }
+        if (cases.empty())
+        {
+            throw FatalError("no case of that name (--list names them)");
+        }
+        if (list)
+        {
+            for (const SweepCase& c : cases)
+            {
+                std::printf("%s (%s): %zu resolutions x %zu settings\n", c.name.c_str(),
+                            c.tutorial.c_str(), c.resolutions.size(), c.settings.size());
+            }
+            return 0;
+        }
+        ::setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+        const std::string loadBefore = loadAverage();
+        const auto start = std::chrono::steady_clock::now();
+        std::filesystem::create_directories(output + "/results");
+
+        // Every (case, resolution, setting), the costliest first so the jobs end together.
+        struct Job
+        {
+            std::size_t c, s;
+            scalar dp;
+            SweepRun result;
+        };
+        std::vector<Job> work;
+        std::size_t most = 0;
+        for (const SweepCase& c : cases)
+        {
+            most = std::max(most, c.resolutions.size());
+        }
+        for (std::size_t k = most; k-- > 0;)
+        {
+            for (std::size_t c = 0; c < cases.size(); ++c)
+            {
+                for (std::size_t s = 0;
+                     k < cases[c].resolutions.size() && s < cases[c].settings.size(); ++s)
+                {
+                    work.push_back({c, s, cases[c].resolutions[k], {}});
+                }
+            }
+        }
+        std::atomic<std::size_t> next{0};
+        std::mutex printMutex;
+        const auto worker = [&]
+        {
+            for (std::size_t j = next++; j < work.size(); j = next++)
+            {
+                Job& job = work[j];
+                job.result = runOne(cases[job.c], cases[job.c].settings[job.s], job.dp);
+                std::lock_guard<std::mutex> lock(printMutex);
+                const SweepRun& r = job.result;
+                std::printf("[%zu/%zu] %s, %s, dp = %g: %ld particles, %ld steps, %.2f s, "
+                            "%.1f PPE it/step, error %s\n",
+                            j + 1, work.size(), r.caseName.c_str(), r.setting.c_str(), r.dp,
+                            r.particles, r.steps, r.wallSeconds, r.meanPpeIterations,
+                            r.ok() ? number(r.error).c_str() : r.status.c_str());
+                std::fflush(stdout);
+            }
+        };
+        std::vector<std::thread> pool;
+        for (int j = 0; j < jobs; ++j)
+        {
+            pool.emplace_back(worker);
+        }
+        for (std::thread& t : pool)
+        {
+            t.join();
+        }
+        const double sweepSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+        std::ostringstream md;
+        md << "# Speed against error\n\n"
+           << "Written by `build/bin/speedVsError" << (quick ? " --quick" : "") << " --jobs "
+           << jobs << " --threads " << threads << "` (README.md, \"Speed against error\"); "
+           << (quick ? "the quick sweep: each case at its three coarsest resolutions"
+                     : "the full sweep: each case at every resolution")
+           << ". The CSV files, plots and gnuplot scripts are in `results/`.\n\n"
+           << "- machine: " << std::thread::hardware_concurrency() << " cores, " << cpuModel()
+           << "\n- threads per run: " << threads << " (OMP_NUM_THREADS), " << jobs
+           << " run(s) at once\n- commit: "
+           << commandOutput("git -C '" + std::string(ISPH_SOURCE_DIR) +
+                            "' describe --always --dirty --tags 2>/dev/null")
+           << "\n- date: " << nowUtc() << "; the sweep took " << static_cast<int>(sweepSeconds)
+           << " s\n- load average (1, 5, 15 min) at the start: " << loadBefore
+           << "; at the end: " << loadAverage() << "\n\n"
+           << "The machine is shared with other work, so the wall times are noisy (a run can "
+              "take twice as long when it shares a core); the counts - particle-steps (particles "
+              "x steps) and PPE iterations per step (the p solve and the pCorr sweeps together, "
+              "from the run summary) - do not depend on the load and tell the cost where the "
+              "wall times disagree. Wall time is ispHMudFoam's own (its run summary, output "
+              "included; blockParticles not). Speed is measured here, never asserted.\n\n";
+        for (std::size_t c = 0; c < cases.size(); ++c)
+        {
+            std::vector<SweepRun> runs;
+            for (const Job& job : work)
+            {
+                if (job.c == c)
+                {
+                    runs.push_back(job.result);
+                }
+            }
+            const SweepCase& sc = cases[c];
+            {
+                std::ofstream csv(output + "/results/" + sc.name + ".csv");
+                bench::writeCsv(csv, runs);
+            }
+            const std::string results = output + "/results";
+            const bool plotted =
+                plotWithGnuplot(results, sc.name + ".gp",
+                                bench::frontScript(runs, sc.name + ": " + sc.reference,
+                                                   sc.errorName, sc.name + ".png"));
+            if (plotted)
+            {
+                std::filesystem::remove(results + "/" + sc.name + ".gp.log");
+            }
+            md << "## " << sc.name << "\n\n"
+               << "Tutorial `tutorials/" << sc.tutorial << "`; error: " << sc.reference << " ("
+               << sc.errorName << "). Resolutions dp =";
+            for (scalar dp : sc.resolutions)
+            {
+                md << " " << dp;
+            }
+            md << ". Settings: `default` is the tutorial's own (" << sc.defaults
+               << "); each other setting changes that one thing of it.\n\n"
+               << (plotted ? "![" + sc.name + "](results/" + sc.name + ".png)\n\n"
+                           : "(gnuplot not found: no plot; `gnuplot results/" + sc.name +
+                                 ".gp` draws it)\n\n")
+               << "Fastest setting reaching each error level:\n\n"
+               << bench::fastestTable(runs) << "\nAll runs:\n\n"
+               << runsTable(runs) << "\n";
+        }
+        std::ofstream(output + "/RESULTS.md") << md.str();
+        std::printf("speedVsError: %zu runs in %.0f s; wrote %s/results/*.csv, *.png and "
+                    "%s/RESULTS.md\n",
+                    work.size(), sweepSeconds, output.c_str(), output.c_str());
+    }
+    catch (const std::exception& error)
+    {
+        std::cerr << "speedVsError: " << error.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
