@@ -46,6 +46,7 @@ public:
 
     SolveResult solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                       bool symmetric) override;
+    bool acceptsSingular() const override { return false; }
     word type() const override { return "BoomerAMG"; }
     word method() const override;
 

@@ -46,6 +46,11 @@ public:
     virtual SolveResult solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                               bool symmetric) = 0;
 
+    /// Whether the solver copes with a consistent singular system (a closed or periodic box:
+    /// the pressure up to a constant). Krylov solvers do; algebraic multigrid does not, and
+    /// the pressure equation then fixes one unknown (PressurePoissonEquation).
+    virtual bool acceptsSingular() const { return true; }
+
     /// The name the solver is selected by.
     virtual word type() const = 0;
     /// The method with every setting that changes the iteration other than the stopping

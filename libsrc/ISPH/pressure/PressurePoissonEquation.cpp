@@ -181,6 +181,26 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
             value[b + 1] = v;
         }
     }
+    // A singular system for a solver that cannot take one (BoomerAMG diverges): fix the first
+    // unknown at 0, its row the identity and its column out of the other rows. The other rows
+    // then give the solution of the consistent singular system with P_0 = 0 (A 1 = 0), and the
+    // mean is removed after the solve as for the other solvers.
+    pinned_ = singular_ && rows_ > 0 &&
+              (!solver_->acceptsSingular() ||
+               (correctionSolver_ && !correctionSolver_->acceptsSingular()));
+    if (pinned_)
+    {
+        for (int row = 0; row < rows_; ++row)
+        {
+            for (int a = outer[row]; a < outer[row + 1]; ++a)
+            {
+                if (row == 0 || inner[a] == 0)
+                {
+                    value[a] = row == inner[a] ? 1.0 : 0.0;
+                }
+            }
+        }
+    }
 }
 
 void PressurePoissonEquation::setSource(const NeighbourList& list, const ParticleSet& particles,
@@ -248,6 +268,10 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
         // Without a Dirichlet node the matrix has the constants as null space: make the
         // system consistent by removing the source's mean.
         rhs_.array() -= sum / rows_;
+        if (pinned_)
+        {
+            rhs_[0] = 0;
+        }
     }
 }
 

@@ -86,6 +86,7 @@ private:
     std::vector<int> rowLength_;
     int rows_ = 0;
     bool singular_ = false;            // no Dirichlet node: pressure defined up to a constant
+    bool pinned_ = false;              // singular, for a solver that needs the first unknown fixed
     bool dirichlet_ = false;           // a free surface: mirror terms, the matrix is not symmetric
     bool solvedSinceAssembly_ = false; // solver_ has solved the current matrix
     bool correctedSinceAssembly_ = false; // correctionSolver_ has

@@ -6,6 +6,7 @@
 #include "ISPH/boundaries/FreeSurface.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/fields/ParticleFields.hpp"
 #include "ISPH/neighbours/NeighbourList.hpp"
 #include "ISPH/particles/Phases.hpp"
 #include "ISPH/setup/BlockParticles.hpp"
@@ -14,7 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace ISPH;
 
@@ -141,4 +144,62 @@ TEST(PressurePoissonEquation, CorrectionSolverFromPCorr)
 
     const Dictionary missing = Dictionary::readString("pCorr { tolerance 1e-2; }", "s");
     EXPECT_THROW(PressurePoissonEquation{missing}, FatalError);
+}
+
+// A periodic box has no Dirichlet node: the pressure is defined up to a constant. BoomerAMG
+// cannot take the singular system (it diverged: Taylor-Green blew up at its second step), so
+// the equation fixes its first unknown for it; the pressure after the mean is removed must be
+// BiCGSTAB's on the singular system.
+TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
+{
+    const Dictionary transport = Dictionary::readString(
+        "phases (water); water { rho 1000; nu 1e-6; }", "constant/transportProperties");
+    const Dictionary blocks = Dictionary::readString(
+        "dp 0.01; domain { min (0 0); max (0.2 0.2); periodic (x z); }"
+        "fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }",
+        "system/blockParticlesDict");
+    const Phases phases(transport);
+    BlockParticles builder(blocks, phases, vector{});
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const Discretisation discretisation(
+        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), domain.dp);
+    discretisation.setMasses(particles, phases);
+    NeighbourList list(domain, discretisation.table());
+    list.setGradientScale(discretisation.gradientScale());
+    list.build(particles);
+    ParticleFields fields;
+    fields.resize(particles.size());
+    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                         fields.sigma);
+    // A divergent velocity whose divergence has zero mean over the box.
+    const scalar k = 2 * pi / 0.2;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.u[i] = 0.01 * std::sin(k * particles.x[i]) * std::cos(k * particles.z[i]);
+        particles.w[i] = 0;
+        fields.mu[i] = 1e-3;
+    }
+    std::vector<scalar> pressures[2];
+    const char* const solvers[2] = {"p { solver BiCGSTAB; tolerance 1e-12; maxIter 5000; }",
+                                    "p { solver BoomerAMG; tolerance 1e-12; maxIter 200; }"};
+    for (int s = 0; s < 2; ++s)
+    {
+        PressurePoissonEquation ppe(Dictionary::readString(solvers[s], "solvers"));
+        ppe.assemble(list, particles, fields, nullptr);
+        ppe.setSource(list, particles, fields, particles.u, particles.w, 1e-3, vector{});
+        pressures[s].assign(particles.size(), 0.0);
+        const auto result = ppe.solve(pressures[s]);
+        EXPECT_TRUE(result.converged) << solvers[s];
+    }
+    scalar largest = 0, difference = 0, mean = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        largest = std::max(largest, std::abs(pressures[0][i]));
+        difference = std::max(difference, std::abs(pressures[1][i] - pressures[0][i]));
+        mean += pressures[1][i] / particles.size();
+    }
+    EXPECT_GT(largest, 1.0); // Pa: a real pressure field, not zeros
+    EXPECT_LT(difference, 1e-8 * largest);
+    EXPECT_NEAR(mean, 0.0, 1e-10 * largest);
 }
