@@ -27,15 +27,15 @@ int main(int argc, char** argv)
     }
     std::printf("%-12s %7s %10s %16s %10s %10s\n", "kernel", "h/dp", "min K", "at k dp", "S",
                 "S_diag");
-    for (const std::string type : {"hybrid", "cubicSpline", "WendlandC2"})
+    for (const char* const type : {"hybrid", "cubicSpline", "WendlandC2"})
     {
         for (const scalar ratio : ratios)
         {
             const Dictionary dict = Dictionary::readString(
-                "type " + type + "; hOverDp " + std::to_string(ratio) + ";", "kernel");
+                std::string("type ") + type + "; hOverDp " + std::to_string(ratio) + ";", "kernel");
             const Discretisation discretisation(dict, 1.0);
             const LatticeStiffness s = latticeStiffnessSummary(discretisation);
-            std::printf("%-12s %7.2f %+10.5f %7.3f %7.3f  %+10.4f %+10.4f%s\n", type.c_str(), ratio,
+            std::printf("%-12s %7.2f %+10.5f %7.3f %7.3f  %+10.4f %+10.4f%s\n", type, ratio,
                         s.minimum, s.minimumWaveNumber.x, s.minimumWaveNumber.z, s.shear,
                         s.diagonalShear, s.minimum < 0 ? "  unstable" : "");
         }

@@ -88,7 +88,7 @@ TEST(LatticeStiffness, FormulaIsTheSolversPressureGradientForEachMode)
         {{pi / 2, pi / 2}, {-diagonal, diagonal}}, // a diagonal shear
         {{pi / 6, pi / 3}, {0.6, 0.8}},            // a mixed mode
     };
-    for (const std::string kernel : {std::string(hybridKernel), std::string(wendlandKernel)})
+    for (const char* const kernel : {hybridKernel, wendlandKernel})
     {
         for (const Mode& mode : modes)
         {
