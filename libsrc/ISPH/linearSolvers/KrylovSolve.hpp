@@ -35,17 +35,19 @@ struct MatrixPattern
 /// SolveResult::residual is Eigen's estimate of that relative residual. The preconditioner is
 /// recomputed unless keepPreconditioner is set (same matrix as the last solve).
 template <class EigenSolver>
-LinearSolver::SolveResult
-krylovSolve(EigenSolver& solver, MatrixPattern& pattern, const word& solverType, scalar tolerance,
-            int maxIter, const LinearSolver::SparseMatrix& A, const Eigen::VectorXd& b,
-            Eigen::VectorXd& x, bool& keepPreconditioner)
+LinearSolver::SolveResult krylovSolve(EigenSolver& solver, MatrixPattern& pattern,
+                                      const word& solverType, scalar tolerance, int maxIter,
+                                      const LinearSolver::SparseMatrix& A, const Eigen::VectorXd& b,
+                                      Eigen::VectorXd& x, bool& keepPreconditioner)
 {
-    const bool newPattern = pattern.update(A);
-    if (newPattern)
+    // A new pattern is analysed and factorised in one compute(): Eigen's analyzePattern() alone
+    // copies the preconditioner's info(), which IncompleteLUT leaves uninitialised until its
+    // first factorisation (UBSan: invalid load of ComputationInfo, IncompleteLUT.h:145).
+    if (pattern.update(A))
     {
-        solver.analyzePattern(A);
+        solver.compute(A);
     }
-    if (newPattern || !keepPreconditioner)
+    else if (!keepPreconditioner)
     {
         solver.factorize(A);
     }
