@@ -27,6 +27,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -69,28 +70,60 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(const char* name, const std::vector<
 }
 
 /// The point-data array `name`, or nullptr when the file has none.
-vtkDataArray* optionalArray(vtkPointData* data, const char* name, int components,
+/// Checks that it has `components` components and one tuple per point.
+vtkDataArray* optionalArray(vtkPolyData* poly, const char* name, int components,
                             const std::string& path)
 {
-    vtkDataArray* array = data->GetArray(name);
+    vtkDataArray* array = poly->GetPointData()->GetArray(name);
     if (array && array->GetNumberOfComponents() != components)
     {
         throw FatalError(path + ": array '" + name + "' has " +
                          std::to_string(array->GetNumberOfComponents()) + " components, expected " +
                          std::to_string(components));
     }
+    if (array && array->GetNumberOfTuples() != poly->GetNumberOfPoints())
+    {
+        throw FatalError(path + ": array '" + name + "' has " +
+                         std::to_string(array->GetNumberOfTuples()) + " values for " +
+                         std::to_string(poly->GetNumberOfPoints()) + " particles");
+    }
     return array;
 }
 
-vtkDataArray* requireArray(vtkPointData* data, const char* name, int components,
+vtkDataArray* requireArray(vtkPolyData* poly, const char* name, int components,
                            const std::string& path)
 {
-    vtkDataArray* array = optionalArray(data, name, components, path);
+    vtkDataArray* array = optionalArray(poly, name, components, path);
     if (!array)
     {
         throw FatalError(path + ": particle file has no array '" + name + "'");
     }
     return array;
+}
+
+/// A number as the messages write it (3, 0.5, nan, 1e+300).
+std::string numberText(double value)
+{
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+/// Value i of the one-component array `array` as an integer in [low, high]. A value that is
+/// not finite, not whole or outside the range is refused before any conversion (a cast of such
+/// a double to an integer type is undefined), naming the file, the array and the particle.
+long long integerValue(vtkDataArray* array, vtkIdType i, long long low, long long high,
+                       const std::string& path)
+{
+    const double value = array->GetComponent(i, 0);
+    if (!(value >= static_cast<double>(low) && value <= static_cast<double>(high)) ||
+        value != std::floor(value))
+    {
+        throw FatalError(path + ": particle " + std::to_string(i) + " has " + array->GetName() +
+                         " " + numberText(value) + " (expected an integer from " +
+                         std::to_string(low) + " to " + std::to_string(high) + ")");
+    }
+    return static_cast<long long>(value);
 }
 
 /// The field-data string array patchNames; empty for files written before patches existed.
@@ -547,7 +580,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
 std::vector<scalar> readParticleArray(const std::string& path, const std::string& name)
 {
     const vtkSmartPointer<vtkPolyData> poly = readPolyData(path);
-    vtkDataArray* array = optionalArray(poly->GetPointData(), name.c_str(), 1, path);
+    vtkDataArray* array = optionalArray(poly, name.c_str(), 1, path);
     std::vector<scalar> values;
     for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
     {
@@ -560,17 +593,16 @@ ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex
 {
     const vtkSmartPointer<vtkPolyData> poly = readPolyData(path);
     const vtkIdType n = poly->GetNumberOfPoints();
-    vtkPointData* data = poly->GetPointData();
-    vtkDataArray* velocity = requireArray(data, "U", 3, path);
-    vtkDataArray* pressure = requireArray(data, "p", 1, path);
-    vtkDataArray* density = requireArray(data, "rho", 1, path);
-    vtkDataArray* mass = requireArray(data, "mass", 1, path);
-    vtkDataArray* normal = requireArray(data, "wallNormal", 3, path);
-    vtkDataArray* distance = requireArray(data, "wallDistance", 1, path);
-    vtkDataArray* phase = requireArray(data, "phase", 1, path);
-    vtkDataArray* kind = requireArray(data, "kind", 1, path);
-    vtkDataArray* id = requireArray(data, "id", 1, path);
-    vtkDataArray* patch = optionalArray(data, "patch", 1, path); // older files have none
+    vtkDataArray* velocity = requireArray(poly, "U", 3, path);
+    vtkDataArray* pressure = requireArray(poly, "p", 1, path);
+    vtkDataArray* density = requireArray(poly, "rho", 1, path);
+    vtkDataArray* mass = requireArray(poly, "mass", 1, path);
+    vtkDataArray* normal = requireArray(poly, "wallNormal", 3, path);
+    vtkDataArray* distance = requireArray(poly, "wallDistance", 1, path);
+    vtkDataArray* phase = requireArray(poly, "phase", 1, path);
+    vtkDataArray* kind = requireArray(poly, "kind", 1, path);
+    vtkDataArray* id = requireArray(poly, "id", 1, path);
+    vtkDataArray* patch = optionalArray(poly, "patch", 1, path); // older files have none
 
     if (time)
     {
@@ -583,9 +615,15 @@ ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex
     if (timeIndex)
     {
         vtkDataArray* stored = poly->GetFieldData()->GetArray("TimeIndex");
-        *timeIndex = stored && stored->GetNumberOfTuples() > 0
-                         ? static_cast<long>(stored->GetComponent(0, 0))
-                         : 0;
+        const double stepCount =
+            stored && stored->GetNumberOfTuples() > 0 ? stored->GetComponent(0, 0) : 0.0;
+        // Refused before the conversion, which is undefined for NaN or a huge value.
+        if (!(stepCount >= 0 && stepCount <= 1e15) || stepCount != std::floor(stepCount))
+        {
+            throw FatalError(path + ": field data 'TimeIndex' is " + numberText(stepCount) +
+                             " (expected a whole number of steps from 0 to 1e15)");
+        }
+        *timeIndex = static_cast<long>(stepCount);
     }
     ParticleSet particles;
     particles.resize(static_cast<std::size_t>(n));
@@ -605,18 +643,22 @@ ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex
         particles.wallNormalX[i] = normal->GetComponent(i, 0);
         particles.wallNormalZ[i] = normal->GetComponent(i, 2);
         particles.wallDistance[i] = distance->GetComponent(i, 0);
-        particles.phase[i] = static_cast<std::uint8_t>(phase->GetComponent(i, 0));
-        const auto k = static_cast<int>(kind->GetComponent(i, 0));
-        if (k < 0 || k > 2)
+        particles.phase[i] = static_cast<std::uint8_t>(integerValue(phase, i, 0, 255, path));
+        const double k = kind->GetComponent(i, 0);
+        if (k != 0 && k != 1 && k != 2)
         {
             throw FatalError(path + ": particle " + std::to_string(i) + " has kind " +
-                             std::to_string(k) + " (expected 0 fluid, 1 wall or 2 dummy)");
+                             numberText(k) + " (expected 0 fluid, 1 wall or 2 dummy)");
         }
-        particles.kind[i] = static_cast<ParticleKind>(k);
-        particles.id[i] = static_cast<label>(id->GetComponent(i, 0));
+        particles.kind[i] = static_cast<ParticleKind>(static_cast<int>(k));
+        // Ids beyond 2^53 do not survive the double of GetComponent anyway.
+        particles.id[i] = integerValue(id, i, -(1LL << 53), 1LL << 53, path);
         if (patch)
         {
-            const auto index = static_cast<long long>(patch->GetComponent(i, 0));
+            const double stored = patch->GetComponent(i, 0);
+            const long long index = stored >= -2 && stored <= 1e9 && stored == std::floor(stored)
+                                        ? static_cast<long long>(stored)
+                                        : -2; // refused below
             if (index < ParticleSet::noPatch || index >= patchCount)
             {
                 std::string valid = "-1 (no patch)";
@@ -625,7 +667,7 @@ ParticleSet readParticles(const std::string& path, scalar* time, long* timeIndex
                     valid += ", " + std::to_string(name) + " (" + particles.patchNames[name] + ")";
                 }
                 throw FatalError(path + ": particle id " + std::to_string(particles.id[i]) +
-                                 " has patch " + std::to_string(index) +
+                                 " has patch " + numberText(stored) +
                                  ", which is not one of the file's patches (field data " +
                                  "patchNames): " + valid);
             }
