@@ -34,6 +34,7 @@
 #include <functional>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace ISPH
@@ -249,6 +250,57 @@ private:
     vtkNew<vtkCallbackCommand> command_;
     vtkNew<vtkCallbackCommand> ignore_; // no callback: the event is taken and dropped
 };
+
+/// Checks the type attribute of every <DataArray> and <Array> element of the XML part (up to
+/// <AppendedData>) before VTK reads the file: VTK's XML reader dereferences a null array for
+/// a type it does not know (e.g. type="Mloat64" in FieldData: a segmentation fault in
+/// vtkXMLReader::ReadXMLInformation, found by fuzz/fuzzParticleFile).
+void checkArrayTypes(const std::string& path)
+{
+    static const std::set<std::string> known{"Int8",    "UInt8",   "Int16",  "UInt16",
+                                             "Int32",   "UInt32",  "Int64",  "UInt64",
+                                             "Float32", "Float64", "String", "Bit"};
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    int lineNumber = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNumber;
+        const std::size_t appended = line.find("<AppendedData");
+        if (appended != std::string::npos)
+        {
+            line.resize(appended);
+        }
+        for (const char* tag : {"<DataArray", "<Array"})
+        {
+            for (std::size_t at = line.find(tag); at != std::string::npos;
+                 at = line.find(tag, at + 1))
+            {
+                const std::size_t end = line.find('>', at);
+                const std::string element =
+                    line.substr(at, end == std::string::npos ? std::string::npos : end - at);
+                const std::size_t type = element.find(" type=\"");
+                if (type == std::string::npos)
+                {
+                    continue; // VTK reports a missing type itself
+                }
+                const std::size_t start = type + 7;
+                const std::size_t close = element.find('"', start);
+                const std::string name = element.substr(
+                    start, close == std::string::npos ? std::string::npos : close - start);
+                if (!known.count(name))
+                {
+                    throw FatalError(path + ":" + std::to_string(lineNumber) +
+                                     ": truncated or corrupted: unknown array type '" + name + "'");
+                }
+            }
+        }
+        if (appended != std::string::npos)
+        {
+            return;
+        }
+    }
+}
 
 /// Checks the appended binary data of a VTK XML file against the file before VTK reads it.
 /// VTK trusts the block counts and sizes in the data headers: a corrupted count makes it
@@ -549,6 +601,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
     {
         throw FatalError("'" + path + "' is not a readable VTK PolyData (.vtp) file");
     }
+    checkArrayTypes(path);
     checkAppendedData(path);
     reader->SetParserErrorObserver(messages.command());
     reader->SetReaderErrorObserver(messages.command());
