@@ -10,10 +10,26 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# ./Alltest --sanitize configures build-sanitize/ with this: everything (library, applications,
+# tests) built with AddressSanitizer + UndefinedBehaviorSanitizer, any UB report fatal.
+option(ISPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ISPH_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Rebuilds of other checkouts (and CI reruns) reuse objects when ccache is installed.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
     set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# -DISPH_FUZZ=ON (with clang) configures only the libFuzzer targets of fuzz/ and the few
+# library sources they reach (README, "Tests and CI"); off by default.
+option(ISPH_FUZZ "Build only the libFuzzer targets in fuzz/ (clang)" OFF)
+if(ISPH_FUZZ)
+    add_subdirectory(fuzz)
+    return()
 endif()
 
 find_package(OpenMP REQUIRED)
