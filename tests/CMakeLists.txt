@@ -25,3 +25,25 @@ if(ISPH_VERIFICATION_TESTS)
     gtest_discover_tests(verificationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS verification TIMEOUT 900
                          ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
+
+# The fuzz targets' entry points (fuzz/*Entry.cpp) without libFuzzer: every input of the
+# regression corpus fuzz/regression/<target>/ (minimised inputs that once crashed a fuzzer)
+# and of the seed corpora is run through the same code as under the fuzzer; a crash, an abort
+# or an exception other than FatalError fails the test. The particle-file regression inputs
+# must be refused (FatalError), the seeds (tutorials' dictionaries, particle files) accepted.
+add_executable(fuzzReplay ${PROJECT_SOURCE_DIR}/fuzz/replay.cpp ${PROJECT_SOURCE_DIR}/fuzz/DictionaryEntry.cpp
+                          ${PROJECT_SOURCE_DIR}/fuzz/ParticleFileEntry.cpp)
+target_link_libraries(fuzzReplay PRIVATE ISPH)
+file(GLOB ISPH_TUTORIAL_DICTIONARY_FOLDERS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*/*/system
+     ${PROJECT_SOURCE_DIR}/tutorials/*/*/constant)
+add_test(NAME fuzzReplay.dictionary.regression
+         COMMAND fuzzReplay dictionary ${PROJECT_SOURCE_DIR}/fuzz/regression/dictionary)
+add_test(NAME fuzzReplay.dictionary.tutorialSeeds
+         COMMAND fuzzReplay dictionary --accepted ${ISPH_TUTORIAL_DICTIONARY_FOLDERS})
+add_test(NAME fuzzReplay.particleFile.regression
+         COMMAND fuzzReplay particleFile --refused ${PROJECT_SOURCE_DIR}/fuzz/regression/particleFile)
+add_test(NAME fuzzReplay.particleFile.seeds
+         COMMAND fuzzReplay particleFile --accepted ${PROJECT_SOURCE_DIR}/fuzz/seeds/particleFile)
+set_tests_properties(fuzzReplay.dictionary.regression fuzzReplay.dictionary.tutorialSeeds
+                     fuzzReplay.particleFile.regression fuzzReplay.particleFile.seeds
+                     PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
