@@ -27,6 +27,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -253,51 +254,75 @@ private:
 
 /// Checks the type attribute of every <DataArray> and <Array> element of the XML part (up to
 /// <AppendedData>) before VTK reads the file: VTK's XML reader dereferences a null array for
-/// a type it does not know (e.g. type="Mloat64" in FieldData: a segmentation fault in
-/// vtkXMLReader::ReadXMLInformation, found by fuzz/fuzzParticleFile).
+/// a FieldData array whose type is missing or unknown (type="Mloat64", or no type attribute:
+/// a segmentation fault in vtkXMLReader::ReadXMLInformation, found by fuzz/fuzzParticleFile).
 void checkArrayTypes(const std::string& path)
 {
     static const std::set<std::string> known{"Int8",    "UInt8",   "Int16",  "UInt16",
                                              "Int32",   "UInt32",  "Int64",  "UInt64",
                                              "Float32", "Float64", "String", "Bit"};
     std::ifstream in(path, std::ios::binary);
-    std::string line;
-    int lineNumber = 0;
-    while (std::getline(in, line))
+    std::string xml;
+    char buffer[65536];
+    while (in.read(buffer, sizeof buffer).gcount() > 0)
     {
-        ++lineNumber;
-        const std::size_t appended = line.find("<AppendedData");
+        xml.append(buffer, static_cast<std::size_t>(in.gcount()));
+        const std::size_t appended = xml.find("<AppendedData");
         if (appended != std::string::npos)
         {
-            line.resize(appended);
+            xml.resize(appended);
+            break;
         }
-        for (const char* tag : {"<DataArray", "<Array"})
+    }
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    // No std::regex: its recursion overflows the stack on a long tag.
+    for (const std::string opening : {"<DataArray", "<Array"})
+    {
+        for (std::size_t at = xml.find(opening); at != std::string::npos;
+             at = xml.find(opening, at + 1))
         {
-            for (std::size_t at = line.find(tag); at != std::string::npos;
-                 at = line.find(tag, at + 1))
+            const std::size_t start = at + opening.size();
+            if (start < xml.size() && !space(xml[start]) && xml[start] != '/' && xml[start] != '>')
             {
-                const std::size_t end = line.find('>', at);
-                const std::string element =
-                    line.substr(at, end == std::string::npos ? std::string::npos : end - at);
-                const std::size_t type = element.find(" type=\"");
-                if (type == std::string::npos)
-                {
-                    continue; // VTK reports a missing type itself
-                }
-                const std::size_t start = type + 7;
-                const std::size_t close = element.find('"', start);
-                const std::string name = element.substr(
-                    start, close == std::string::npos ? std::string::npos : close - start);
-                if (!known.count(name))
-                {
-                    throw FatalError(path + ":" + std::to_string(lineNumber) +
-                                     ": truncated or corrupted: unknown array type '" + name + "'");
-                }
+                continue; // another element, e.g. <DataArrayX
             }
-        }
-        if (appended != std::string::npos)
-        {
-            return;
+            const std::size_t end = std::min(xml.find('>', start), xml.size());
+            std::string name;
+            bool typed = false;
+            for (std::size_t a = xml.find("type", start); a < end; a = xml.find("type", a + 1))
+            {
+                std::size_t v = a + 4;
+                while (v < end && space(xml[v]))
+                {
+                    ++v;
+                }
+                if (!space(xml[a - 1]) || v >= end || xml[v] != '=')
+                {
+                    continue; // e.g. header_type, or "type" inside a value
+                }
+                ++v;
+                while (v < end && space(xml[v]))
+                {
+                    ++v;
+                }
+                if (v < end && (xml[v] == '"' || xml[v] == '\''))
+                {
+                    const std::size_t close = xml.find(xml[v], v + 1);
+                    if (close < end)
+                    {
+                        name = xml.substr(v + 1, close - v - 1);
+                        typed = true;
+                    }
+                }
+                break;
+            }
+            if (!typed || !known.count(name))
+            {
+                const auto line = 1 + std::count(xml.begin(), xml.begin() + at, '\n');
+                throw FatalError(path + ":" + std::to_string(line) + ": truncated or corrupted: " +
+                                 (typed ? "unknown array type '" + name + "'"
+                                        : std::string("an array without a type")));
+            }
         }
     }
 }
