@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace ISPH::fuzz
 {
@@ -16,26 +15,13 @@ namespace ISPH::fuzz
 namespace
 {
 
-/// An empty folder for the relative #include of the inputs (removed at exit).
+/// The folder the relative #include of the inputs resolve in: one that does not exist, so that
+/// every #include of a relative name is a missing file and nothing is left behind.
 const std::string& includeFolder()
 {
-    static const struct Folder
-    {
-        std::string path;
-        Folder()
-            : path((std::filesystem::temp_directory_path() /
-                    ("isph_fuzz_dictionary_" + std::to_string(::getpid())))
-                       .string())
-        {
-            std::filesystem::create_directories(path);
-        }
-        ~Folder()
-        {
-            std::error_code ignored;
-            std::filesystem::remove_all(path, ignored);
-        }
-    } folder;
-    return folder.path;
+    static const std::string path =
+        (std::filesystem::temp_directory_path() / "isph_fuzz_no_such_folder").string();
+    return path;
 }
 
 template <class Lookup> void tryLookup(Lookup lookup)

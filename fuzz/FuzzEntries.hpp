@@ -15,9 +15,9 @@
 namespace ISPH::fuzz
 {
 
-/// Parses the bytes as a dictionary (Dictionary::readString; #include resolves in an empty
-/// folder), then runs the typed look-ups on every keyword, writes it back with toString() and
-/// reads that again (the keywords must be the same) and reports the unused keywords.
+/// Parses the bytes as a dictionary (Dictionary::readString; a relative #include resolves in a
+/// folder that does not exist), then runs the typed look-ups on every keyword, writes it back with
+/// toString() and reads that again (the keywords must be the same) and reports the unused keywords.
 int dictionary(const std::uint8_t* data, std::size_t size, bool* refused = nullptr);
 
 /// Writes the bytes to a temporary particles.vtp and reads it with readParticles() and

@@ -16,7 +16,8 @@ namespace ISPH::fuzz
 namespace
 {
 
-/// The temporary particle file the inputs are written to (one per process, removed at exit).
+/// The temporary particle file the inputs are written to (one per process, removed after each
+/// input).
 const std::string& particlePath()
 {
     static const struct File
@@ -97,6 +98,9 @@ int particleFile(const std::uint8_t* data, std::size_t size, bool* refused)
             std::fprintf(stderr, "FatalError: %s\n", error.what());
         }
     }
+    // Removed at once: libFuzzer ends the process without running static destructors.
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
     return 0;
 }
 
