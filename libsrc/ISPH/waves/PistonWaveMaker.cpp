@@ -120,6 +120,8 @@ PistonWaveMaker::PistonWaveMaker(const Dictionary& dict, const ParticleSet& part
                                  const std::string& caseDir)
     : ParticleModel("waveMaker", moveBoundariesHook), g_(g)
 {
+    // The type first: a misspelt one is the error to report, not the keywords it would need.
+    const word type = dict.getWord("type", {"regular", "solitary", "timeSeries"});
     patchName_ = dict.get<word>("patch");
     try
     {
@@ -129,7 +131,6 @@ PistonWaveMaker::PistonWaveMaker(const Dictionary& dict, const ParticleSet& part
     {
         dict.error("patch", e.what());
     }
-    const word type = dict.getWord("type", {"regular", "solitary", "timeSeries"});
     if (type == "regular")
     {
         type_ = Type::regular;

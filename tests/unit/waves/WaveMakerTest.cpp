@@ -202,6 +202,18 @@ TEST(PistonWaveMaker, UnknownPatchListsThePatches)
     }
     EXPECT_THROW(maker("patch paddle; type cnoidal;"), FatalError);
     EXPECT_THROW(maker("patch paddle; type regular; height 0; period 1; depth 0.2;"), FatalError);
+    // A misspelt type is the error named, even where the patch is missing too.
+    try
+    {
+        maker("type reguler; height 0.04; period 1; depth 0.2;");
+        FAIL() << "no error";
+    }
+    catch (const FatalError& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("keyword 'type'"), std::string::npos) << what;
+        EXPECT_NE(what.find("reguler"), std::string::npos) << what;
+    }
 }
 
 namespace
