@@ -18,6 +18,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -97,6 +98,22 @@ bool readImplicitViscosity(const Dictionary& schemes)
 
 /// The start state must be valid: name the file, the array and the particle rather than let
 /// the first step report a blow-up.
+/// The height of the fluid, top particle to bottom particle (0 without fluid).
+scalar fluidHeight(const ParticleSet& particles)
+{
+    scalar top = -std::numeric_limits<scalar>::max();
+    scalar bottom = std::numeric_limits<scalar>::max();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid)
+        {
+            top = std::max(top, particles.z[i]);
+            bottom = std::min(bottom, particles.z[i]);
+        }
+    }
+    return std::max(top - bottom, 0.0);
+}
+
 void checkStartState(const ParticleSet& particles, const Domain& domain, const Phases& phases,
                      const std::string& file)
 {
@@ -233,7 +250,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     // function objects) happens at the same steps as in an uninterrupted run.
     startFile_ = runCase.path(start.name + "/particles.vtp");
     particles_ = readParticles(startFile_, &time_, &stepIndex_);
-    checkStartState(particles_, domain_, phases_, runCase.path(start.name + "/particles.vtp"));
+    checkStartState(particles_, domain_, phases_, startFile_);
     fields_.resize(particles_.size());
     scratch_.resize(particles_.size());
     if (viscousStep_)
@@ -286,25 +303,14 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     }
     stages_.output = report_.addStage("output");
 
+    // The pressure gradient's lattice term must hold the arrangement of the particles
+    // (sph/LatticeStiffness.hpp): warn at the deepest hydrostatic pressure of the fluid.
+    latticeStiffness_ = latticeStiffnessSummary(discretisation_);
+    const std::string lattice = latticeStabilityWarning(discretisation_, latticeStiffness_,
+                                                        mag(g_) * fluidHeight(particles_));
+    if (!lattice.empty())
     {
-        // The pressure gradient's lattice term must hold the arrangement of the particles
-        // (sph/LatticeStiffness.hpp): warn at the deepest hydrostatic pressure of the fluid.
-        scalar top = -1e300, bottom = 1e300;
-        for (std::size_t i = 0; i < particles_.size(); ++i)
-        {
-            if (particles_.kind[i] == ParticleKind::fluid)
-            {
-                top = std::max(top, particles_.z[i]);
-                bottom = std::min(bottom, particles_.z[i]);
-            }
-        }
-        latticeStiffness_ = latticeStiffnessSummary(discretisation_);
-        const std::string lattice =
-            latticeStabilityWarning(discretisation_, mag(g_) * std::max(top - bottom, 0.0));
-        if (!lattice.empty())
-        {
-            std::cerr << "Warning: system/isphSchemes: " << lattice << std::endl;
-        }
+        std::cerr << "Warning: system/isphSchemes: " << lattice << std::endl;
     }
     schemes_.reportUnused(std::cerr);
     solution_.reportUnused(std::cerr);

@@ -84,9 +84,9 @@ scalar latticeFrequency(const LatticeStiffness& stiffness, scalar pressureOverRh
     return std::sqrt(std::max(stiffness.maximum * pressureOverRho, 0.0)) / dp;
 }
 
-std::string latticeStabilityWarning(const Discretisation& discretisation, scalar pressureOverRho)
+std::string latticeStabilityWarning(const Discretisation& discretisation,
+                                    const LatticeStiffness& stiffness, scalar pressureOverRho)
 {
-    const LatticeStiffness stiffness = latticeStiffnessSummary(discretisation);
     if (stiffness.minimum >= 0)
     {
         return {};

@@ -55,9 +55,10 @@ scalar latticeGrowthRate(const LatticeStiffness& stiffness, scalar pressureOverR
 /// maxLatticeNumber (TimeStepControl).
 scalar latticeFrequency(const LatticeStiffness& stiffness, scalar pressureOverRho, scalar dp);
 
-/// For a kernel whose lattice is unstable, the start-up warning (the kernel, its least stiff
-/// mode, and the e-folding time at the pressure rho * pressureOverRho when that is > 0); empty
-/// for a stable one.
-std::string latticeStabilityWarning(const Discretisation& discretisation, scalar pressureOverRho);
+/// For a kernel whose lattice is unstable (`stiffness` its latticeStiffnessSummary), the
+/// start-up warning: the kernel, its least stiff mode, and the e-folding time at the pressure
+/// rho * pressureOverRho when that is > 0; empty for a stable one.
+std::string latticeStabilityWarning(const Discretisation& discretisation,
+                                    const LatticeStiffness& stiffness, scalar pressureOverRho);
 
 } // namespace ISPH

@@ -131,11 +131,12 @@ TEST(LatticeStiffness, WendlandC2AtOneAndAHalfIsUnstable)
 TEST(LatticeStiffness, StartUpWarningOnlyForAnUnstableKernel)
 {
     const Discretisation hybrid(Dictionary::readString(hybridKernel, "kernel"), 0.02);
-    EXPECT_EQ(latticeStabilityWarning(hybrid, 9.81 * 0.5), "");
+    EXPECT_EQ(latticeStabilityWarning(hybrid, latticeStiffnessSummary(hybrid), 9.81 * 0.5), "");
     const Discretisation wendland(Dictionary::readString(wendlandKernel, "kernel"), 0.02);
-    const std::string warning = latticeStabilityWarning(wendland, 9.81 * 0.5);
+    const LatticeStiffness stiffness = latticeStiffnessSummary(wendland);
+    const std::string warning = latticeStabilityWarning(wendland, stiffness, 9.81 * 0.5);
     EXPECT_NE(warning.find("WendlandC2 at hOverDp 1.5"), std::string::npos) << warning;
     EXPECT_NE(warning.find("e-fold in about 0.0943 s"), std::string::npos) << warning;
     // Without gravity there is no hydrostatic pressure to give a time, but the kernel is named.
-    EXPECT_EQ(latticeStabilityWarning(wendland, 0).find("e-fold"), std::string::npos);
+    EXPECT_EQ(latticeStabilityWarning(wendland, stiffness, 0).find("e-fold"), std::string::npos);
 }
