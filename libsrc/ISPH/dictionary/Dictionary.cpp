@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -877,6 +878,14 @@ std::string formatScalar(scalar value)
         std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
         if (std::strtod(buffer, nullptr) == value)
         {
+            // %g writes a round number with fewer digits than its integer part in exponent
+            // form (10 as 1e+01); below a million, write it out (the same value).
+            const char* exponent = std::strchr(buffer, 'e');
+            const int decimalExponent = exponent ? std::atoi(exponent + 1) : -1;
+            if (decimalExponent >= 0 && decimalExponent < 6)
+            {
+                std::snprintf(buffer, sizeof(buffer), "%.*g", decimalExponent + 1, value);
+            }
             break;
         }
     }

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 namespace ISPH
 {
@@ -104,6 +106,55 @@ scalar waveMakerRamp(scalar t, scalar rampTime)
     return 0.5 * (1 - std::cos(pi * t / rampTime));
 }
 
+FluidColumn fluidColumnNextTo(const ParticleSet& particles, std::int32_t patch)
+{
+    FluidColumn column{std::numeric_limits<scalar>::quiet_NaN(), 0};
+    std::vector<scalar> heights, faces;
+    scalar side = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.patch[i] == patch && particles.kind[i] == ParticleKind::wall)
+        {
+            heights.push_back(particles.z[i]);
+            faces.push_back(particles.x[i]);
+            side += particles.wallNormalX[i];
+        }
+    }
+    std::sort(heights.begin(), heights.end());
+    scalar spacing = std::numeric_limits<scalar>::infinity();
+    for (std::size_t k = 1; k < heights.size(); ++k)
+    {
+        if (heights[k] - heights[k - 1] > 1e-9 * std::abs(heights[k]))
+        {
+            spacing = std::min(spacing, heights[k] - heights[k - 1]);
+        }
+    }
+    if (!std::isfinite(spacing) || side == 0)
+    {
+        return column;
+    }
+    // The face is the wall row's particle nearest the fluid (the normals point to it).
+    side = side > 0 ? 1.0 : -1.0;
+    const scalar face = side > 0 ? *std::max_element(faces.begin(), faces.end())
+                                 : *std::min_element(faces.begin(), faces.end());
+    scalar lowest = std::numeric_limits<scalar>::infinity(), highest = -lowest;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const scalar distance = side * (particles.x[i] - face);
+        if (particles.kind[i] == ParticleKind::fluid && distance > 0 && distance <= 2 * spacing)
+        {
+            lowest = std::min(lowest, particles.z[i]);
+            highest = std::max(highest, particles.z[i]);
+        }
+    }
+    column.spacing = spacing;
+    if (highest >= lowest)
+    {
+        column.depth = highest - lowest + spacing;
+    }
+    return column;
+}
+
 namespace
 {
 scalar positive(const Dictionary& dict, const std::string& keyword)
@@ -132,6 +183,7 @@ PistonWaveMaker::PistonWaveMaker(const Dictionary& dict, const ParticleSet& part
     {
         dict.error("patch", e.what());
     }
+    paddleColumn_ = fluidColumnNextTo(particles, patch_);
     if (type == "regular")
     {
         type_ = Type::regular;
@@ -251,6 +303,27 @@ std::string PistonWaveMaker::summary() const
         break;
     }
     return out.str();
+}
+
+std::string PistonWaveMaker::depthWarning() const
+{
+    if (type_ == Type::timeSeries || !std::isfinite(paddleColumn_.depth))
+    {
+        return {};
+    }
+    // The wave's own height and a restart's moved particles are allowed for.
+    const scalar allowed =
+        2 * paddleColumn_.spacing + (type_ == Type::regular ? height_ : amplitude_);
+    if (std::abs(paddleColumn_.depth - depth_) <= allowed)
+    {
+        return {};
+    }
+    std::ostringstream message;
+    message << "Warning: constant/waveProperties: waveMaker depth " << depth_
+            << " m differs from the fluid column next to patch '" << patchName_ << "', "
+            << std::setprecision(4) << paddleColumn_.depth
+            << " m: the stroke and the wave theory are those of the depth given\n";
+    return message.str();
 }
 
 void PistonWaveMaker::moveBoundaries(StepContext& step)

@@ -62,6 +62,19 @@ private:
 /// tr = 0 gives 1 for t >= 0).
 scalar waveMakerRamp(scalar t, scalar rampTime);
 
+/// The fluid column next to a wall: its height (m) and the wall row's particle spacing (m).
+struct FluidColumn
+{
+    scalar depth;
+    scalar spacing;
+};
+
+/// The fluid column next to the wall `patch`: the fluid particles within two spacings of its
+/// wall row (on the side its normals point to), from half a spacing below the lowest to half
+/// a spacing above the highest; the spacing is the wall row's. Depth NaN where it cannot tell
+/// (a wall row of fewer than two heights, no fluid beside it).
+FluidColumn fluidColumnNextTo(const ParticleSet& particles, std::int32_t patch);
+
 class PistonWaveMaker final : public ParticleModel
 {
 public:
@@ -86,6 +99,9 @@ public:
     Type waveType() const { return type_; }
     /// One line for the start-up log: type, patch, stroke, period, ramp.
     std::string summary() const;
+    /// A warning when `depth` differs from the fluid column at the paddle by more than two
+    /// spacings and the wave's height (the wave theory would not be the flume's); else empty.
+    std::string depthWarning() const;
 
     void moveBoundaries(StepContext& step) override;
 
@@ -101,6 +117,7 @@ private:
     PaddleTimeSeries series_;
     std::string file_;
     scalar stroke_ = 0;
+    FluidColumn paddleColumn_; // at start-up
 
     scalar goringPosition(scalar t) const;
 };

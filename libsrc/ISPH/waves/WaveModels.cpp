@@ -33,6 +33,7 @@ void addWaveModels(const Case& runCase, const ParticleSet& particles, const Doma
         auto maker = std::make_unique<PistonWaveMaker>(dict.subDict("waveMaker"), particles, g,
                                                        runCase.path("."));
         log << maker->summary() << "\n";
+        warnings << maker->depthWarning();
         models.add(std::move(maker));
     }
     if (dict.found("absorber"))

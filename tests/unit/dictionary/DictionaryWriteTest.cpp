@@ -151,6 +151,10 @@ TEST(FormatScalar, ShortestRoundTrip)
     EXPECT_EQ(formatScalar(-2.5), "-2.5");
     EXPECT_EQ(formatScalar(1e20), "1e+20");
     EXPECT_EQ(formatScalar(123456789), "123456789");
+    EXPECT_EQ(formatScalar(-10), "-10"); // not -1e+01
+    EXPECT_EQ(formatScalar(200), "200");
+    EXPECT_EQ(formatScalar(300000), "300000");
+    EXPECT_EQ(formatScalar(1e6), "1e+06");
     for (const double value :
          {1.0 / 3, std::acos(-1.0), 9.81, 1e-300, 5e-324, 1.7976931348623157e308})
     {

@@ -206,6 +206,46 @@ TEST(PistonWaveMaker, UnknownPatchListsThePatches)
     EXPECT_NE(type.find("reguler"), std::string::npos) << type;
 }
 
+TEST(PistonWaveMaker, WarnsWhenTheDepthIsNotTheFluidColumnAtThePaddle)
+{
+    // A paddle row at x = -0.005 (z = 0.005 ... 0.395, normals +x) beside three fluid
+    // columns 0.2 m deep (20 rows of dp = 0.01 m).
+    ParticleSet particles;
+    particles.patchNames = {"paddle"};
+    for (int row = 0; row < 40; ++row)
+    {
+        particles.push(-0.005, 0.005 + 0.01 * row, ParticleKind::wall, 0, 0.1, 1000);
+        particles.patch.back() = 0;
+        particles.wallNormalX.back() = 1;
+    }
+    for (int column = 0; column < 3; ++column)
+    {
+        for (int row = 0; row < 20; ++row)
+        {
+            particles.push(0.005 + 0.01 * column, 0.005 + 0.01 * row, ParticleKind::fluid, 0, 0.1,
+                           1000);
+        }
+    }
+    const FluidColumn column = fluidColumnNextTo(particles, 0);
+    EXPECT_NEAR(column.depth, 0.2, 1e-12);
+    EXPECT_NEAR(column.spacing, 0.01, 1e-12);
+    const auto warning = [&](scalar depth)
+    {
+        const Dictionary dict =
+            Dictionary::readString("patch paddle; type regular; height 0.02; period 1; depth " +
+                                       std::to_string(depth) + ";",
+                                   "constant/waveProperties/waveMaker");
+        return PistonWaveMaker(dict, particles, g, ".").depthWarning();
+    };
+    EXPECT_EQ(warning(0.2), "");
+    EXPECT_EQ(warning(0.23), ""); // within two spacings and the wave's height
+    const std::string deeper = warning(0.3);
+    EXPECT_NE(deeper.find("depth 0.3 m"), std::string::npos) << deeper;
+    EXPECT_NE(deeper.find("0.2 m"), std::string::npos) << deeper;
+    // The two-particle paddle of flume() cannot tell its spacing: no warning.
+    EXPECT_EQ(maker(regular(1.0, 0.5)).depthWarning(), "");
+}
+
 namespace
 {
 struct Step
