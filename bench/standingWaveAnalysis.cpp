@@ -3,7 +3,8 @@
 // the surface elevation at both walls and of the first mode's amplitude (period against
 // linear theory, amplitude kept per period), the kinetic-energy noise floor and the noise
 // velocity by region.
-//   standingWaveAnalysis [caseDir] [from to]   (L, h, dp from the case's blockParticlesDict)
+//   standingWaveAnalysis [caseDir] [from to]   (L, dp and the mode's half wavelength
+//   (initialConditions { standingWave { length } }) from the case's blockParticlesDict)
 
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
@@ -26,6 +27,14 @@ int main(int argc, char** argv)
         const Dictionary block = Dictionary::readFile(dir + "/system/blockParticlesDict");
         geo.L = block.getOrDefault<scalar>("L", geo.L);
         geo.dp = block.getOrDefault<scalar>("dp", geo.dp);
+        if (block.found("initialConditions") &&
+            block.subDict("initialConditions").found("standingWave"))
+        {
+            // A higher mode: the initial velocity field's half wavelength.
+            geo.halfWavelength = block.subDict("initialConditions")
+                                     .subDict("standingWave")
+                                     .getOrDefault<scalar>("length", geo.L);
+        }
         // The still depth from the fluid's volume at the first time: h = N dp^2 / L.
         {
             const auto folders = listTimeFolders(dir, "particles.vtp");

@@ -34,14 +34,23 @@ struct StandingWaveSample
 struct StandingWaveGeometry
 {
     scalar L = 2, h = 0.5, dp = 0.02, rho = 1000, g = 9.81;
+    /// The mode's half wavelength (the standingWave initial condition's `length`); 0 for the
+    /// tank's length, the first mode. L / halfWavelength is the mode number.
+    scalar halfWavelength = 0;
 };
+
+/// The mode's wave number k = pi / half wavelength.
+inline scalar modeWaveNumber(const StandingWaveGeometry& geo)
+{
+    return M_PI / (geo.halfWavelength > 0 ? geo.halfWavelength : geo.L);
+}
 
 inline StandingWaveSample measureStandingWave(const ParticleSet& particles, scalar t,
                                               const StandingWaveGeometry& geo)
 {
     StandingWaveSample s;
     s.t = t;
-    const scalar k = M_PI / geo.L;
+    const scalar k = modeWaveNumber(geo);
     const scalar m = geo.rho * geo.dp * geo.dp;
     // The surface: the highest fluid particle in each bin of width dp across the tank, which
     // lies dp/2 below the surface: eta = z_top + dp/2 - h.
@@ -195,10 +204,10 @@ inline scalar kineticNoiseFloor(const std::vector<StandingWaveSample>& samples,
     return sorted[sorted.size() / 2];
 }
 
-/// Linear theory: the first mode's period for L, h, g.
+/// Linear theory: the mode's period for its wave number, h and g.
 inline scalar standingWavePeriod(const StandingWaveGeometry& geo)
 {
-    const scalar k = M_PI / geo.L;
+    const scalar k = modeWaveNumber(geo);
     return 2 * M_PI / std::sqrt(geo.g * k * std::tanh(k * geo.h));
 }
 
