@@ -10,6 +10,7 @@
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "StandingWave.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -90,6 +91,18 @@ int main(int argc, char** argv)
         report("mode", [](const StandingWaveSample& s) { return s.mode; });
         const DampedOscillationFit fit = fitSeries(
             samples, [](const StandingWaveSample& s) { return s.mode; }, from, to, omega);
+        {
+            // A standing wave is two progressive waves: its temporal damping delta is theirs,
+            // and a progressive wave of this k decays along a flume at k_i = delta / c_g.
+            const scalar k = modeWaveNumber(geo);
+            const scalar c = omega / k;
+            const scalar cg = 0.5 * c * (1 + 2 * k * geo.h / std::sinh(2 * k * geo.h));
+            const scalar delta = -std::log(fit.keptPerPeriod()) / T;
+            std::printf(
+                "mode damping delta = -ln(kept per period) / T = %.4f 1/s; as a progressive "
+                "wave of k = %.4f rad/m (c_g = %.4f m/s): k_i = delta / c_g = %.4f 1/m\n",
+                delta, k, cg, delta / cg);
+        }
         scalar last = 0;
         const scalar floor = kineticNoiseFloor(samples, fit, &last);
         scalar peak = 0;

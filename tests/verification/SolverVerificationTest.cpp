@@ -287,9 +287,13 @@ struct StandingWaveRun
     scalar noiseFloor = 0;
 };
 
-StandingWaveRun runStandingWave(scalar endTime)
+/// A standing-wave tutorial run to `endTime` (time folders every 0.04 s) and the damped
+/// cosine fitted to its mode's amplitude.
+StandingWaveRun runStandingWave(scalar endTime,
+                                const std::string& name = "verification/standingWave",
+                                ISPH::testing::StandingWaveGeometry geo = {}) // L 2, h 0.5, dp 0.02
 {
-    TutorialCase tutorial("verification/standingWave");
+    TutorialCase tutorial(name);
     tutorial.set("system/controlDict", "endTime", std::to_string(endTime));
     tutorial.set("system/controlDict", "writeInterval", "0.04");
     StandingWaveRun run;
@@ -298,7 +302,6 @@ StandingWaveRun runStandingWave(scalar endTime)
     {
         return run;
     }
-    ISPH::testing::StandingWaveGeometry geo; // L = 2, h = 0.5, dp = 0.02
     const auto samples = ISPH::testing::measureStandingWaveCase(tutorial.path(), geo);
     EXPECT_GE(samples.size(), static_cast<std::size_t>(endTime / 0.04 * 0.9));
     run.theoryPeriod = ISPH::testing::standingWavePeriod(geo);
@@ -306,9 +309,9 @@ StandingWaveRun runStandingWave(scalar endTime)
         samples, [](const ISPH::testing::StandingWaveSample& s) { return s.mode; }, 0, endTime,
         2 * M_PI / run.theoryPeriod);
     run.noiseFloor = ISPH::testing::kineticNoiseFloor(samples, run.fit);
-    std::printf("standing wave 0-%g s: period %.4f s (theory %.4f, %+.2f%%), kept per period "
+    std::printf("%s 0-%g s: period %.4f s (theory %.4f, %+.2f%%), kept per period "
                 "%.4f, amplitude %.3e m, kinetic-energy noise floor %.1f%%\n",
-                endTime, run.fit.period(), run.theoryPeriod,
+                name.c_str(), endTime, run.fit.period(), run.theoryPeriod,
                 100 * (run.fit.period() / run.theoryPeriod - 1), run.fit.keptPerPeriod(),
                 run.fit.amplitude, 100 * run.noiseFloor);
     return run;
@@ -325,6 +328,23 @@ TEST(SolverVerification, StandingWavePeriodWithTheConsistentGradient)
     const StandingWaveRun run = runStandingWave(4);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NEAR(run.fit.period(), run.theoryPeriod, 0.025 * run.theoryPeriod);
+    EXPECT_LT(run.noiseFloor, 0.08);
+}
+
+// The periodicWave tutorial (the sinusoidalWave flume's wave, k = 2 pi rad/m on h = 0.2 m,
+// a = 0.02 m, dp = h/10, periodic in x) over 3 s: the period within 2% of linear theory
+// (T = 0.8680 s; measured -0.62%) and the kinetic-energy noise floor under 8% of its peak
+// (measured 6.2% from these folders every 0.04 s). Its damping is not asserted: 0.875 of the
+// amplitude kept per period (k_i = 0.19 1/m as a progressive wave) against 0.998 from the laminar
+// bed layer.
+TEST(SolverVerification, PeriodicWaveKeepsItsPeriod)
+{
+    ISPH::testing::StandingWaveGeometry geo;
+    geo.h = 0.2;
+    geo.halfWavelength = 0.5;
+    const StandingWaveRun run = runStandingWave(3, "verification/periodicWave", geo);
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_NEAR(run.fit.period(), run.theoryPeriod, 0.02 * run.theoryPeriod);
     EXPECT_LT(run.noiseFloor, 0.08);
 }
 
