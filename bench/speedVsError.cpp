@@ -18,6 +18,7 @@
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/theory/StartupFlows.hpp"
 #include "ISPH/theory/TaylorGreen.hpp"
+#include "StandingWave.hpp"
 #include "TutorialCase.hpp"
 
 #include <atomic>
@@ -215,6 +216,42 @@ std::vector<SweepCase> sweepCases()
                              testing::surgeFrontError(testing::surgeFront(tutorial, a));
                          return error.times >= 5 ? error.mean : NAN;
                      }});
+
+    // The sinusoidalWave flume's wave (h = 0.2 m, T = 0.868 s, a = 2 cm) as a standing wave in
+    // a periodic channel over 3 s: the amplitude lost per period, 1 - kept, which is the
+    // height lost per wavelength travelled of the flume's progressive wave (the laminar bed
+    // layer alone: 0.002).
+    cases.push_back(
+        {"periodicWave",
+         "verification/periodicWave",
+         "the flume's wave as a periodic standing wave: amplitude lost per period over 0-3 s",
+         "1 - amplitude kept per period",
+         "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, maxCo 0.1, maxDeltaT 1e-3, no shifting",
+         {0.02, 0.01, 0.2 / 30},
+         {{control, "writeInterval", "0.04"}},
+         dpEdit,
+         {{"default", {}},
+          boomerAMG,
+          correctors(0),
+          correctors(1),
+          maxCo("0.2"),
+          {"shifting 4",
+           {{solution, "corrections.shifting.coefficient", "4"},
+            {solution, "corrections.shifting.maxShift", "0.1"}}},
+          {"pressureGradient symmetric",
+           {{"system/isphSchemes", "pressureGradient", "symmetric"}}}},
+         [](const TutorialCase& tutorial, scalar dp)
+         {
+             testing::StandingWaveGeometry geo;
+             geo.h = 0.2;
+             geo.dp = dp;
+             geo.halfWavelength = 0.5;
+             const auto samples = testing::measureStandingWaveCase(tutorial.path(), geo);
+             const scalar omega = 2 * M_PI / testing::standingWavePeriod(geo);
+             const auto fit = testing::fitSeries(
+                 samples, [](const testing::StandingWaveSample& s) { return s.mode; }, 0, 3, omega);
+             return samples.size() >= 60 ? 1 - fit.keptPerPeriod() : NAN;
+         }});
     return cases;
 }
 
