@@ -17,6 +17,8 @@
 #include <sstream>
 #include <string>
 
+#include <sys/wait.h>
+
 using namespace ISPH;
 using ISPH::testing::TutorialCase;
 namespace fs = std::filesystem;
@@ -167,4 +169,28 @@ TEST(TutorialSmoke, CommandLine)
     EXPECT_EQ(tutorial.run("ispHMudFoam", "-case '" + tutorial.path() + "' -steps -3"), 1);
     EXPECT_NE(tutorial.log("ispHMudFoam").find("option -steps"), std::string::npos)
         << tutorial.log("ispHMudFoam");
+}
+
+// A tutorial copied out of the source tree (to a temporary folder) whose Allrun or Allclean
+// runs without etc/bashrc sourced says so and stops (exit 1) before
+// it runs anything, rather than failing on a missing RunFunctions.
+TEST(TutorialSmoke, CopiedTutorialAsksForTheEnvironment)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    for (const std::string script : {"Allrun", "Allclean"})
+    {
+        // TutorialCase copies the case's dictionaries; the scripts come as a user copies them.
+        fs::copy_file(fs::path(ISPH_SOURCE_DIR) / "tutorials/verification/hydrostaticTank" / script,
+                      tutorial.path(script), fs::copy_options::overwrite_existing);
+        const std::string command = "cd '" + tutorial.path() + "' && env -u ISPH_PROJECT_DIR ./" +
+                                    script + " > out." + script + " 2>&1";
+        const int status = std::system(command.c_str());
+        ASSERT_TRUE(WIFEXITED(status)) << script;
+        EXPECT_EQ(WEXITSTATUS(status), 1) << script;
+        const std::string out = tutorial.text("out." + script);
+        EXPECT_NE(out.find("source the ISPH suite's etc/bashrc first"), std::string::npos)
+            << script << ": " << out;
+        EXPECT_EQ(out.find("command not found"), std::string::npos) << script << ": " << out;
+    }
+    EXPECT_FALSE(fs::exists(tutorial.path("log.blockParticles")));
 }
