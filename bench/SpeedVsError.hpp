@@ -118,6 +118,17 @@ inline void writeCsv(std::ostream& out, const std::vector<SweepRun>& runs)
     }
 }
 
+/// `text` as a gnuplot single-quoted string (a quote inside is written twice).
+inline std::string gnuplotQuoted(const std::string& text)
+{
+    std::string quoted = "'";
+    for (const char c : text)
+    {
+        quoted += c == '\'' ? std::string("''") : std::string(1, c);
+    }
+    return quoted + "'";
+}
+
 /// The gnuplot script of a case: every successful run as a point of error against wall time
 /// (log-log), one colour per setting, the Pareto front as a line through its runs, each
 /// labelled by its setting and dp. The data are inline, so the script stands alone.
@@ -155,8 +166,8 @@ inline std::string frontScript(const std::vector<SweepRun>& runs, const std::str
         gp << "set xrange [" << wallLow / 1.5 << ":" << wallHigh * 4 << "]\nset yrange ["
            << errorLow / 1.5 << ":" << errorHigh * 1.5 << "]\n";
     }
-    gp << "set xlabel 'wall time of ispHMudFoam [s]'\nset ylabel '" << errorName << "'\n"
-       << "set title '" << title << "'\n";
+    gp << "set xlabel 'wall time of ispHMudFoam [s]'\nset ylabel " << gnuplotQuoted(errorName)
+       << "\nset title " << gnuplotQuoted(title) << "\n";
     for (std::size_t s = 0; s < settings.size(); ++s)
     {
         gp << "$setting" << s << " << EOD\n";

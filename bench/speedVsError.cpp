@@ -597,8 +597,8 @@ int main(int argc, char** argv)
             md << ". Settings: `default` is the tutorial's own (" << sc.defaults
                << "); each other setting changes that one thing of it.\n\n"
                << (plotted ? "![" + sc.name + "](results/" + sc.name + ".png)\n\n"
-                           : "(gnuplot not found: no plot; `gnuplot results/" + sc.name +
-                                 ".gp` draws it)\n\n")
+                           : "(no plot: gnuplot is missing or failed, see `results/" + sc.name +
+                                 ".gp.log`; `gnuplot results/" + sc.name + ".gp` draws it)\n\n")
                << "Fastest setting reaching each error level:\n\n"
                << bench::fastestTable(runs) << "\nAll runs:\n\n"
                << runsTable(runs) << "\n";

@@ -4,67 +4,71 @@ set output 'taylorGreen.png'
 set logscale xy
 set grid
 set key outside below maxrows 3
-set xrange [0.522667:265.464]
-set yrange [0.000359978:0.0650698]
+set xrange [0.147333:156.536]
+set yrange [0.000832604:0.0547433]
 set xlabel 'wall time of ispHMudFoam [s]'
 set ylabel '|decay rate / exact - 1|'
 set title 'taylorGreen: Taylor-Green vortex, Re = 100: energy decay rate against 4 nu k^2 over 0-1 s'
 $setting0 << EOD
-16.668 0.00657327
-13.815 0.00557668
-6.93 0.00630127
-3.952 0.0171863
+23.101 0.00150732
+5.405 0.0131128
+4.666 0.0182583
+0.993 0.0343884
 EOD
 $setting1 << EOD
-25.191 0.00705405
-2.293 0.0168134
+28.893 0.00214739
+8.117 0.012794
+6.616 0.0189881
+2.332 0.0351425
 EOD
 $setting2 << EOD
-27.9 0.00705739
-17.077 0.00299741
-6.872 0.00578758
-3.167 0.0166937
+18.34 0.00126411
+4.949 0.0105086
+3.039 0.0191759
+1.088 0.0364955
 EOD
 $setting3 << EOD
-31.915 0.0036241
-13.035 0.0053339
-6.046 0.00622394
-2.647 0.0130946
+15.219 0.00124891
+3.748 0.00222475
+3.592 0.0175245
+0.841 0.0286377
 EOD
 $setting4 << EOD
-60.884 0.00868864
-25.23 0.00622123
-9.941 0.0060476
-3.607 0.016234
+32.992 0.00211079
+7.714 0.013169
+5.121 0.0197321
+1.296 0.0313832
 EOD
 $setting5 << EOD
-31.618 0.0135918
-5.306 0.0294934
-2.415 0.030942
-0.784 0.0433799
+16.17 0.00328073
+2.304 0.00486506
+1.422 0.00902557
+0.221 0.0113929
 EOD
 $setting6 << EOD
-66.366 0.000539966
-19.509 0.00193242
-6.879 0.013264
-1.818 0.00897233
+39.134 0.00997953
+5.967 0.00539538
+3.784 0.0200902
+0.622 0.0246374
+EOD
+$setting7 << EOD
+6.241 0.0184663
+1.087 0.0331416
 EOD
 $front << EOD
-0.784 0.0433799 "maxCo 0.2 dp=0.05"
-1.818 0.00897233 "maxCo 0.05 dp=0.05"
-6.046 0.00622394 "nCorr 0 dp=0.0333"
-6.872 0.00578758 "p tol 1e-6 dp=0.0333"
-13.035 0.0053339 "nCorr 0 dp=0.025"
-17.077 0.00299741 "p tol 1e-6 dp=0.025"
-19.509 0.00193242 "maxCo 0.05 dp=0.025"
-66.366 0.000539966 "maxCo 0.05 dp=0.0167"
+0.221 0.0113929 "maxCo 0.2 dp=0.05"
+1.422 0.00902557 "maxCo 0.2 dp=0.0333"
+2.304 0.00486506 "maxCo 0.2 dp=0.025"
+3.748 0.00222475 "nCorr 0 dp=0.025"
+15.219 0.00124891 "nCorr 0 dp=0.0167"
 EOD
 plot $front using 1:2 with lines lw 2 lc rgb 'black' title 'Pareto front', \
      $front using 1:2:3 with labels offset 1,0.7 left font ',8' notitle, \
      $setting0 using 1:2 with points pt 5 ps 1.3 lc 1 title 'default', \
-     $setting1 using 1:2 with points pt 7 ps 1.3 lc 2 title 'BiCGSTAB+Jacobi', \
+     $setting1 using 1:2 with points pt 7 ps 1.3 lc 2 title 'BoomerAMG', \
      $setting2 using 1:2 with points pt 9 ps 1.3 lc 3 title 'p tol 1e-6', \
      $setting3 using 1:2 with points pt 11 ps 1.3 lc 4 title 'nCorr 0', \
      $setting4 using 1:2 with points pt 5 ps 1.3 lc 5 title 'nCorr 3', \
      $setting5 using 1:2 with points pt 7 ps 1.3 lc 6 title 'maxCo 0.2', \
-     $setting6 using 1:2 with points pt 9 ps 1.3 lc 7 title 'maxCo 0.05'
+     $setting6 using 1:2 with points pt 9 ps 1.3 lc 7 title 'maxCo 0.05', \
+     $setting7 using 1:2 with points pt 11 ps 1.3 lc 8 title 'BiCGSTAB+Jacobi'

@@ -110,4 +110,8 @@ TEST(SpeedVsError, GnuplotScriptHasThePointsAndTheLabelledFront)
     EXPECT_NE(script.find("1 0.03 \"fast dp=0.01\""), std::string::npos) << script;
     EXPECT_NE(script.find("8 0.004 \"slow dp=0.01\""), std::string::npos) << script;
     EXPECT_NE(script.find("with labels"), std::string::npos);
+    // A quote in the title or the error's name is doubled, as gnuplot's single-quoted
+    // strings need (the periodicWave case's "the flume's wave" ended its plot).
+    const std::string quoted = frontScript(runs, "the flume's wave", "1 - kept", "w.png");
+    EXPECT_NE(quoted.find("set title 'the flume''s wave'"), std::string::npos) << quoted;
 }
