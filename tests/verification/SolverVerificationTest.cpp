@@ -287,13 +287,14 @@ struct StandingWaveRun
     scalar noiseFloor = 0;
 };
 
-/// A standing-wave tutorial run to `endTime` (time folders every 0.04 s) and the damped
-/// cosine fitted to its mode's amplitude.
+/// A standing-wave tutorial run to `endTime` at geo.dp (time folders every 0.04 s) and the
+/// damped cosine fitted to its mode's amplitude.
 StandingWaveRun runStandingWave(scalar endTime,
                                 const std::string& name = "verification/standingWave",
                                 ISPH::testing::StandingWaveGeometry geo = {}) // L 2, h 0.5, dp 0.02
 {
     TutorialCase tutorial(name);
+    tutorial.set("system/blockParticlesDict", "dp", formatScalar(geo.dp));
     tutorial.set("system/controlDict", "endTime", std::to_string(endTime));
     tutorial.set("system/controlDict", "writeInterval", "0.04");
     StandingWaveRun run;
@@ -332,20 +333,24 @@ TEST(SolverVerification, StandingWavePeriodWithTheConsistentGradient)
 }
 
 // The periodicWave tutorial (the sinusoidalWave flume's wave, k = 2 pi rad/m on h = 0.2 m,
-// a = 0.02 m, dp = h/10, periodic in x) over 3 s: the period within 2% of linear theory
-// (T = 0.8680 s; measured -0.62%) and the kinetic-energy noise floor under 8% of its peak
-// (measured 6.2% from these folders every 0.04 s). Its damping is not asserted: 0.875 of the
-// amplitude kept per period (k_i = 0.19 1/m as a progressive wave) against 0.998 from the laminar
-// bed layer.
-TEST(SolverVerification, PeriodicWaveKeepsItsPeriod)
+// a = 0.02 m, periodic in x) over 3 s at dp = h/10 and h/20: at h/10 the period within 2% of
+// linear theory (T = 0.8680 s; measured -0.62%) and the kinetic-energy noise floor under 8% of
+// its peak (measured 6.2% from these folders every 0.04 s); the amplitude lost per period
+// falls with dp, at h/20 below 0.8 of h/10's (measured 0.123 and 0.083: 0.68). The damping
+// itself is not asserted: the laminar bed layer alone would lose 0.002 per period.
+TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFiner)
 {
     ISPH::testing::StandingWaveGeometry geo;
     geo.h = 0.2;
     geo.halfWavelength = 0.5;
-    const StandingWaveRun run = runStandingWave(3, "verification/periodicWave", geo);
+    const StandingWaveRun coarse = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
-    EXPECT_NEAR(run.fit.period(), run.theoryPeriod, 0.02 * run.theoryPeriod);
-    EXPECT_LT(run.noiseFloor, 0.08);
+    EXPECT_NEAR(coarse.fit.period(), coarse.theoryPeriod, 0.02 * coarse.theoryPeriod);
+    EXPECT_LT(coarse.noiseFloor, 0.08);
+    geo.dp = 0.01;
+    const StandingWaveRun fine = runStandingWave(3, "verification/periodicWave", geo);
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_LT(1 - fine.fit.keptPerPeriod(), 0.8 * (1 - coarse.fit.keptPerPeriod()));
 }
 
 // The first sloshing mode of the standing-wave tutorial (L = 2 m, h = 0.5 m, a = 0.01 m,
