@@ -247,9 +247,7 @@ std::vector<SweepCase> sweepCases()
              geo.dp = dp;
              geo.halfWavelength = 0.5;
              const auto samples = testing::measureStandingWaveCase(tutorial.path(), geo);
-             const scalar omega = 2 * M_PI / testing::standingWavePeriod(geo);
-             const auto fit = testing::fitSeries(
-                 samples, [](const testing::StandingWaveSample& s) { return s.mode; }, 0, 3, omega);
+             const auto fit = testing::fitModeAmplitude(samples, geo, 0, 3);
              return samples.size() >= 60 ? 1 - fit.keptPerPeriod() : NAN;
          }});
     return cases;

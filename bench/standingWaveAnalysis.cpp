@@ -8,6 +8,7 @@
 
 #include "ISPH/core/Error.hpp"
 #include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/theory/LinearWaves.hpp"
 #include "StandingWave.hpp"
 
 #include <cmath>
@@ -84,19 +85,18 @@ int main(int argc, char** argv)
                         "offset %+.2e  rms %.1e\n",
                         name, fit.period(), 100 * (fit.period() / T - 1), fit.keptPerPeriod(),
                         fit.amplitude, fit.offset, fit.rms);
+            return fit;
         };
         report("etaLeft", [](const StandingWaveSample& s) { return s.etaLeft; });
         report("etaRight", [](const StandingWaveSample& s) { return s.etaRight; });
         report("topLeft", [](const StandingWaveSample& s) { return s.topLeft; });
-        report("mode", [](const StandingWaveSample& s) { return s.mode; });
-        const DampedOscillationFit fit = fitSeries(
-            samples, [](const StandingWaveSample& s) { return s.mode; }, from, to, omega);
+        const DampedOscillationFit fit =
+            report("mode", [](const StandingWaveSample& s) { return s.mode; });
         {
             // A standing wave is two progressive waves: its temporal damping delta is theirs,
             // and a progressive wave of this k decays along a flume at k_i = delta / c_g.
             const scalar k = modeWaveNumber(geo);
-            const scalar c = omega / k;
-            const scalar cg = 0.5 * c * (1 + 2 * k * geo.h / std::sinh(2 * k * geo.h));
+            const scalar cg = groupVelocity(omega, k, geo.h);
             const scalar delta = -std::log(fit.keptPerPeriod()) / T;
             std::printf(
                 "mode damping delta = -ln(kept per period) / T = %.4f 1/s; as a progressive "

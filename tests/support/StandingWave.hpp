@@ -211,4 +211,15 @@ inline scalar standingWavePeriod(const StandingWaveGeometry& geo)
     return 2 * M_PI / std::sqrt(geo.g * k * std::tanh(k * geo.h));
 }
 
+/// The damped cosine of the mode's amplitude over [from, to], started from linear theory's
+/// frequency.
+inline DampedOscillationFit fitModeAmplitude(const std::vector<StandingWaveSample>& samples,
+                                             const StandingWaveGeometry& geo, scalar from,
+                                             scalar to)
+{
+    return fitSeries(
+        samples, [](const StandingWaveSample& s) { return s.mode; }, from, to,
+        2 * M_PI / standingWavePeriod(geo));
+}
+
 } // namespace ISPH::testing

@@ -306,9 +306,7 @@ StandingWaveRun runStandingWave(scalar endTime,
     const auto samples = ISPH::testing::measureStandingWaveCase(tutorial.path(), geo);
     EXPECT_GE(samples.size(), static_cast<std::size_t>(endTime / 0.04 * 0.9));
     run.theoryPeriod = ISPH::testing::standingWavePeriod(geo);
-    run.fit = ISPH::testing::fitSeries(
-        samples, [](const ISPH::testing::StandingWaveSample& s) { return s.mode; }, 0, endTime,
-        2 * M_PI / run.theoryPeriod);
+    run.fit = ISPH::testing::fitModeAmplitude(samples, geo, 0, endTime);
     run.noiseFloor = ISPH::testing::kineticNoiseFloor(samples, run.fit);
     std::printf("%s 0-%g s: period %.4f s (theory %.4f, %+.2f%%), kept per period "
                 "%.4f, amplitude %.3e m, kinetic-energy noise floor %.1f%%\n",

@@ -334,9 +334,10 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
     }
     if (consistent)
     {
-        work->latticeX.assign(particles.size(), 0.0);
-        work->latticeZ.assign(particles.size(), 0.0);
-        work->symmetricLayer.assign(particles.size(), 0);
+        // Every fluid particle's entries are written below, and only those are read.
+        work->latticeX.resize(particles.size());
+        work->latticeZ.resize(particles.size());
+        work->symmetricLayer.resize(particles.size());
     }
     const bool smoothWall = options.smoothWallPairs && options.wallSpacing > 0;
     const scalar spacing = options.wallSpacing;
@@ -403,10 +404,11 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
             // smooth wall pairs the P_i part of a wall pair is taken out here and added back
             // below.
             const bool smooth = boundary && smoothWall;
-            const scalar average = interfacePressure(ratio, rhoI, rhoJ, pressure[i], pj) -
-                                   (smooth ? pressure[i] : 0.0);
-            const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) *
-                             average / list.r[k];
+            const scalar pairPressure = interfacePressure(ratio, rhoI, rhoJ, pressure[i], pj);
+            // A_ij / |r_ij|: r_ij / |r_ij| = (dx, dz) / r.
+            const scalar coefficient =
+                curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) / list.r[k];
+            const scalar c = coefficient * (pairPressure - (smooth ? pressure[i] : 0.0));
             gx += c * list.dx[k];
             gz += c * list.dz[k];
             if (consistent)
@@ -414,12 +416,9 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
                 symmetricLayer =
                     symmetricLayer || (!boundary && (fields.freeSurface[j] ||
                                                      particles.phase[j] != particles.phase[i]));
-                // r_ij / |r_ij| = (dx, dz) / r; the moment terms carry the distance r.
-                addDifference(curvature * pairCoefficient(sigmaI, fields.sigma[j], list.dWdr[k]) /
-                                  list.r[k],
-                              interfacePressure(ratio, rhoI, rhoJ, 0.0, 1.0),
-                              interfacePressure(ratio, rhoI, rhoJ, pressure[i], pj) - pressure[i],
-                              list.dx[k], list.dz[k]);
+                // The moment terms carry the distance r in (dx, dz).
+                addDifference(coefficient, interfacePressure(ratio, rhoI, rhoJ, 0.0, 1.0),
+                              pairPressure - pressure[i], list.dx[k], list.dz[k]);
             }
             if (smooth)
             {

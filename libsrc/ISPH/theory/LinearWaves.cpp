@@ -44,6 +44,12 @@ scalar waveCelerity(scalar T, scalar h, scalar g)
     return wavelength(T, h, g) / T;
 }
 
+scalar groupVelocity(scalar omega, scalar k, scalar h)
+{
+    const scalar kh2 = 2 * k * h;
+    return 0.5 * omega / k * (1 + kh2 / std::sinh(kh2));
+}
+
 scalar pistonHeightToStroke(scalar k, scalar h)
 {
     const scalar kh = k * h;

@@ -27,6 +27,9 @@ scalar wavelength(scalar T, scalar h, scalar g);
 /// The phase celerity L / T for the period T.
 scalar waveCelerity(scalar T, scalar h, scalar g);
 
+/// The group velocity c_g = (omega / 2k)(1 + 2kh / sinh 2kh) of the wave (omega, k) in depth h.
+scalar groupVelocity(scalar omega, scalar k, scalar h);
+
 /// Biesel's piston transfer function H / S for the wave number k and depth h (k h > 0).
 scalar pistonHeightToStroke(scalar k, scalar h);
 

@@ -264,9 +264,8 @@ complex gadeWaveNumber(const TwoLayerFluid& fluid, scalar T)
 scalar rigidBedLaminarDamping(scalar k, scalar h, scalar nu, scalar omega)
 {
     const scalar kh2 = 2 * k * h;
-    const scalar groupVelocity = 0.5 * omega / k * (1 + kh2 / std::sinh(kh2));
     return 2 * k * k * std::sqrt(nu / (2 * omega)) / (kh2 + std::sinh(kh2)) +
-           2 * nu * k * k / groupVelocity;
+           2 * nu * k * k / groupVelocity(omega, k, h);
 }
 
 } // namespace ISPH

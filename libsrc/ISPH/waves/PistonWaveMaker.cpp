@@ -109,14 +109,16 @@ scalar waveMakerRamp(scalar t, scalar rampTime)
 FluidColumn fluidColumnNextTo(const ParticleSet& particles, std::int32_t patch)
 {
     FluidColumn column{std::numeric_limits<scalar>::quiet_NaN(), 0};
-    std::vector<scalar> heights, faces;
+    std::vector<scalar> heights;
     scalar side = 0;
+    scalar leftmost = std::numeric_limits<scalar>::infinity(), rightmost = -leftmost;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.patch[i] == patch && particles.kind[i] == ParticleKind::wall)
         {
             heights.push_back(particles.z[i]);
-            faces.push_back(particles.x[i]);
+            leftmost = std::min(leftmost, particles.x[i]);
+            rightmost = std::max(rightmost, particles.x[i]);
             side += particles.wallNormalX[i];
         }
     }
@@ -135,8 +137,7 @@ FluidColumn fluidColumnNextTo(const ParticleSet& particles, std::int32_t patch)
     }
     // The face is the wall row's particle nearest the fluid (the normals point to it).
     side = side > 0 ? 1.0 : -1.0;
-    const scalar face = side > 0 ? *std::max_element(faces.begin(), faces.end())
-                                 : *std::min_element(faces.begin(), faces.end());
+    const scalar face = side > 0 ? rightmost : leftmost;
     scalar lowest = std::numeric_limits<scalar>::infinity(), highest = -lowest;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {

@@ -80,5 +80,11 @@ TEST(TheoryLinearWaves, DeepAndShallowWaterLimits)
     EXPECT_NEAR(pistonHeightToStroke(shallowK, shallowH), shallowK * shallowH,
                 1e-7 * shallowK * shallowH)
         << "shallow-water H/S";
+    // c_g: half the phase speed in deep water, the phase speed sqrt(g h) in shallow water.
+    EXPECT_NEAR(groupVelocity(omega, deepK, deepH), 0.5 * omega / deepK, 1e-12 * omega / deepK)
+        << "deep-water c_g";
+    EXPECT_NEAR(groupVelocity(shallowOmega, shallowK, shallowH), std::sqrt(g * shallowH),
+                1e-7 * std::sqrt(g * shallowH))
+        << "shallow-water c_g";
     EXPECT_THROW(waveNumber(omega, 0, g), FatalError);
 }
