@@ -289,12 +289,18 @@ struct StandingWaveRun
 
 /// A standing-wave tutorial run to `endTime` at geo.dp (time folders every 0.04 s) and the
 /// damped cosine fitted to its mode's amplitude.
+/// `wallPressure`: the isphSchemes keyword's value, empty for the tutorial's (the default).
 StandingWaveRun runStandingWave(scalar endTime,
                                 const std::string& name = "verification/standingWave",
-                                ISPH::testing::StandingWaveGeometry geo = {}) // L 2, h 0.5, dp 0.02
+                                ISPH::testing::StandingWaveGeometry geo = {}, // L 2, h 0.5, dp 0.02
+                                const std::string& wallPressure = "")
 {
     TutorialCase tutorial(name);
     tutorial.set("system/blockParticlesDict", "dp", formatScalar(geo.dp));
+    if (!wallPressure.empty())
+    {
+        tutorial.add("system/isphSchemes", "wallPressure", wallPressure);
+    }
     tutorial.set("system/controlDict", "endTime", std::to_string(endTime));
     tutorial.set("system/controlDict", "writeInterval", "0.04");
     StandingWaveRun run;
@@ -334,9 +340,11 @@ TEST(SolverVerification, StandingWavePeriodWithTheConsistentGradient)
 // a = 0.02 m, periodic in x) over 3 s at dp = h/10 and h/20: at h/10 the period within 2% of
 // linear theory (T = 0.8680 s; measured -0.62%) and the kinetic-energy noise floor under 8% of
 // its peak (measured 6.2% from these folders every 0.04 s); the amplitude lost per period
-// falls with dp, at h/20 below 0.8 of h/10's (measured 0.123 and 0.083: 0.68). The damping
-// itself is not asserted: the laminar bed layer alone would lose 0.002 per period.
-TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFiner)
+// falls with dp, at h/20 below 0.8 of h/10's (measured 0.123 and 0.083: 0.68). With the wall
+// pressure solved for (isphSchemes `wallPressure solved`) the bed row no longer lags the wave:
+// at h/10 the mode keeps at least 0.94 per period (measured 0.956). The physical damping (the
+// laminar bed layer) would be 0.002 per period.
+TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSolvedWalls)
 {
     ISPH::testing::StandingWaveGeometry geo;
     geo.h = 0.2;
@@ -345,6 +353,10 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFiner)
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NEAR(coarse.fit.period(), coarse.theoryPeriod, 0.02 * coarse.theoryPeriod);
     EXPECT_LT(coarse.noiseFloor, 0.08);
+    const StandingWaveRun solvedWalls =
+        runStandingWave(3, "verification/periodicWave", geo, "solved");
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_GE(solvedWalls.fit.keptPerPeriod(), 0.94);
     geo.dp = 0.01;
     const StandingWaveRun fine = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());

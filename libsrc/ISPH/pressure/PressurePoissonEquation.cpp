@@ -28,6 +28,15 @@ inline scalar laplacianWeight(const ParticleSet& particles, const ParticleFields
            interfaceInverseDensity(k, particles.rho[i], particles.rho[j]) / r;
 }
 
+/// The weight of a pair with a boundary particle (no interface, k = 1), pair k of the list.
+inline scalar boundaryLaplacianWeight(const NeighbourList& list, const ParticleSet& particles,
+                                      const ParticleFields& fields, std::size_t i, int k)
+{
+    const auto j = static_cast<std::size_t>(list.neighbour[k]);
+    return -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
+           (list.r[k] * (particles.rho[i] + particles.rho[j]));
+}
+
 /// The same for pair k of the list; a boundary neighbour is no interface (k = 1).
 inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& particles,
                               const ParticleFields& fields, std::size_t i, int k)
@@ -35,13 +44,18 @@ inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& part
     const auto j = static_cast<std::size_t>(list.neighbour[k]);
     return particles.kind[j] == ParticleKind::fluid
                ? laplacianWeight(particles, fields, i, j, list.r[k], list.dWdr[k])
-               : -2 * pairCoefficient(fields.sigma[i], fields.sigma[j], list.dWdr[k]) /
-                     (list.r[k] * (particles.rho[i] + particles.rho[j]));
+               : boundaryLaplacianWeight(list, particles, fields, i, k);
 }
 } // namespace
 
-PressurePoissonEquation::PressurePoissonEquation(const Dictionary& solvers)
-    : solver_(LinearSolver::New(solvers.subDict("p")))
+bool PressurePoissonEquation::coupled(const ParticleSet& particles, bool boundaryRow, int j) const
+{
+    return rowOf_[j] >= 0 && !(boundaryRow && particles.kind[j] != ParticleKind::fluid);
+}
+
+PressurePoissonEquation::PressurePoissonEquation(const Dictionary& solvers,
+                                                 WallPressure wallPressure)
+    : solver_(LinearSolver::New(solvers.subDict("p"))), wallPressure_(wallPressure)
 {
     controls_ = solver_->controls();
     correctionControls_ = controls_;
@@ -83,6 +97,38 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
             }
         }
     }
+    // The boundary rows (wallPressure solved): a wall or dummy particle with fluid particles in
+    // its support, none of them on the free surface. The others keep P = 0 (the gradient gives
+    // them the pairwise pressure).
+    fluidRows_ = rows_;
+    solvedWallPressure_.assign(n, 0);
+    unsolvedBoundary_.clear();
+    for (std::size_t b = 0; b < n && wallPressure_ == WallPressure::solved; ++b)
+    {
+        if (particles.kind[b] == ParticleKind::fluid)
+        {
+            continue;
+        }
+        bool unknown = false, surface = false;
+        for (int k = list.start[b]; k < list.start[b + 1]; ++k)
+        {
+            const int f = list.neighbour[k];
+            if (particles.kind[f] == ParticleKind::fluid)
+            {
+                (rowOf_[f] >= 0 ? unknown : surface) = true;
+            }
+        }
+        solvedWallPressure_[b] = unknown && !surface;
+        if (solvedWallPressure_[b])
+        {
+            rowOf_[b] = rows_++;
+            particleOf_.push_back(static_cast<int>(b));
+        }
+        else
+        {
+            unsolvedBoundary_.push_back(static_cast<int>(b));
+        }
+    }
     singular_ = !dirichlet;
     dirichlet_ = dirichlet;
     solvedSinceAssembly_ = false;
@@ -94,10 +140,11 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
     for (int row = 0; row < rows_; ++row)
     {
         const int i = particleOf_[row];
+        const bool boundaryRow = row >= fluidRows_;
         int length = 1;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
-            length += rowOf_[list.neighbour[k]] >= 0 ? 1 : 0;
+            length += coupled(particles, boundaryRow, list.neighbour[k]) ? 1 : 0;
         }
         rowLength_[row] = length;
     }
@@ -122,14 +169,20 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         int at = outer[row];
         const int diagonalAt = at++;
         scalar diagonal = 0;
+        const bool boundaryRow = row >= fluidRows_;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
+            // A fluid row: its fluid neighbours (a Dirichlet one adds to the diagonal only) and
+            // its solved boundary neighbours; a boundary row: its unknown fluid neighbours.
             const int j = list.neighbour[k];
-            if (particles.kind[j] != ParticleKind::fluid)
+            const bool boundary = particles.kind[j] != ParticleKind::fluid;
+            if (boundaryRow ? !coupled(particles, true, j) : boundary && rowOf_[j] < 0)
             {
                 continue;
             }
-            const scalar weight = laplacianWeight(list, particles, fields, i, k);
+            const scalar weight = boundaryRow
+                                      ? boundaryLaplacianWeight(list, particles, fields, i, k)
+                                      : laplacianWeight(list, particles, fields, i, k);
             diagonal += weight;
             if (rowOf_[j] >= 0)
             {
@@ -140,7 +193,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         }
         // Mirror particles beyond the free surface (eqs. 17, 19): the image j' of neighbour j
         // has P_j' = -P_j, so its term w (P_i + P_j) adds w to the diagonal and +w to column j.
-        if (mirrors)
+        if (mirrors && !boundaryRow)
         {
             forEachMirror(list, particles, fields, i,
                           [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
@@ -215,6 +268,24 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
     for (int row = 0; row < rows_; ++row)
     {
         const int i = particleOf_[row];
+        if (row >= fluidRows_)
+        {
+            // A boundary row: sum_f w_bf (P_b - P_f) = sum_f w_bf G_fb . (r_b - r_f).
+            scalar neumann = 0;
+            for (int k = list.start[i]; k < list.start[i + 1]; ++k)
+            {
+                const int f = list.neighbour[k];
+                if (particles.kind[f] == ParticleKind::fluid && rowOf_[f] >= 0)
+                {
+                    neumann += boundaryLaplacianWeight(list, particles, fields, i, k) *
+                               neumannPressureDifference(particles, u, w, dt, g, f, i, list.dx[k],
+                                                         list.dz[k]);
+                }
+            }
+            rhs_[row] = neumann;
+            sum += neumann;
+            continue;
+        }
         // Velocity gradient sums and the correction matrix (eq. 35) over the fluid support:
         // M = sum_j V_j grad W_ij (x) (r_j - r_i), grad u = M^-1 sum_j V_j (u_j - u_i) grad W_ij.
         scalar mxx = 0, mxz = 0, mzx = 0, mzz = 0;
@@ -225,8 +296,11 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
             const int j = list.neighbour[k];
             if (particles.kind[j] != ParticleKind::fluid)
             {
-                neumann += laplacianWeight(list, particles, fields, i, k) *
-                           neumannPressureDifference(list, particles, u, w, dt, g, i, k);
+                if (rowOf_[j] < 0)
+                {
+                    neumann += laplacianWeight(list, particles, fields, i, k) *
+                               neumannPressureDifference(list, particles, u, w, dt, g, i, k);
+                }
                 continue;
             }
             const scalar volume = 1 / fields.sigma[j];
@@ -263,7 +337,7 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
         sumSquares += divergence * divergence;
         sum += rhs_[row];
     }
-    divergenceRms_ = rows_ > 0 ? std::sqrt(sumSquares / rows_) : 0.0;
+    divergenceRms_ = fluidRows_ > 0 ? std::sqrt(sumSquares / fluidRows_) : 0.0;
     if (singular_ && rows_ > 0)
     {
         // Without a Dirichlet node the matrix has the constants as null space: make the
@@ -315,6 +389,10 @@ LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solve
     for (int i : surface_)
     {
         pressure[i] = 0;
+    }
+    for (int b : unsolvedBoundary_)
+    {
+        pressure[b] = 0;
     }
     return result;
 }
@@ -394,7 +472,9 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
             const bool boundary = particles.kind[j] != ParticleKind::fluid;
             // On the surface the wall carries no hydrostatic column (g left out): an isolated
             // particle running along a wall must still fall.
-            const scalar pj = boundary
+            const bool pairwise =
+                boundary && (!options.solvedWallPressure || !(*options.solvedWallPressure)[j]);
+            const scalar pj = pairwise
                                   ? pressure[i] - neumannPressureDifference(list, particles, u, w,
                                                                             dt, wallGravity, i, k)
                                   : pressure[j];

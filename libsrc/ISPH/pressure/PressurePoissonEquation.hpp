@@ -3,16 +3,36 @@
 // eqs. 9-10 (with eq. 24's interface factor k = 1 for one phase):
 //   sum_j 2 A_ij / r_ij (P_i - P_j) / (rho_i + rho_j) = (1/dt) div(u*)_i / sigma_i
 // The unknowns are the fluid particles off the free surface; free-surface particles are
-// Dirichlet nodes P = 0 (section 3.1). The wall row and the dummy rows (section 3.3) carry
-// the Neumann condition of the projection, u^{n+1}.n = u_wall.n, i.e.
-//   grad P . n = rho (u* - u_wall) . n / dt     (plus the hydrostatic rho (g.t) along the wall):
-// a boundary neighbour b of particle i takes the pressure P_b = P_i + G_ib . (r_b - r_i)
-// with that target gradient G_ib, so its term moves to the right-hand side and the matrix
-// stays symmetric. The hydrostatic state is then an exact fixed point of the discrete
-// scheme. Written with positive weights w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) the matrix
-// is symmetric positive (semi-)definite:
-//   sum_{j fluid} w_ij (P_i - P_j) = -(1/dt) div(u*)_i / sigma_i - sum_{b boundary} w_ib G_ib .
-//   r_ib .
+// Dirichlet nodes P = 0 (section 3.1). The wall and dummy particles (section 3.3) carry the
+// Neumann condition of the projection, u^{n+1}.n = u_wall.n, i.e.
+//   grad P . n = rho (u* - u_wall) . n / dt     (plus the hydrostatic rho (g.t) along the wall),
+// G_fb for fluid f next to boundary particle b (neumannPressureDifference). Written with
+// positive weights w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) the rows are
+//   sum_{j fluid} w_ij (P_i - P_j) + sum_{b boundary} w_ib (P_i - P_b) = -(1/dt) div(u*)_i /
+//   sigma_i ,
+// and the pressure P_b of a boundary neighbour is, by isphSchemes `wallPressure`:
+//   - `pairwise` (the default; the paper's mirror of the wall condition): each fluid particle i
+//     gives its boundary neighbour b its own pressure, P_b = P_i + G_ib . (r_b - r_i), so the
+//     wall term moves to the right-hand side. The wall then shows no tangential variation of
+//     P, and the bed row of a wave moved at 55-60 % of the wave's velocity.
+//   - `solved` (beyond the paper): an unknown of its own, every boundary particle with fluid
+//     particles in its support, none of them on the free surface, having the row
+//       sum_f w_bf (P_b - P_f) = sum_f w_bf G_fb . (r_b - r_f) ,
+//     the discrete Neumann condition: P_b is the w-weighted extrapolation of its fluid
+//     neighbours along the target gradient (as Adami, Hu & Adams 2012 extrapolate wall
+//     pressure in WCSPH). The wall pressure then varies along the wall as the fluid's does, so
+//     the Laplacian and the gradient of the fluid next to a wall see the tangential variation
+//     of P: a periodic wave of kh = 1.26 kept 0.956 of its amplitude per period over 3 s at
+//     dp = h/10, where `pairwise` keeps 0.875. Not the default, because it is less robust:
+//     with maxDeltaT 2.5e-4 s that wave blew up at 0.15 s (pairwise runs 8 s), and the closed
+//     standing-wave tank gains energy after 4 s (README.md, "Standing wave"). A boundary
+//     particle with a free-surface particle in reach keeps the pairwise pressure: extrapolated
+//     from the fluid under the surface its pressure missed the surface particles' P = 0 by
+//     about 0.4 Pa at dp = 0.01 m, and after 3 s the still tank's fluid next to the surface's
+//     corners moved at 1.4e-3 m/s; with pairwise pressures there 3.8e-4 (pairwise everywhere:
+//     5.6e-4).
+// Either way the matrix stays symmetric (the mirror terms of the surface aside) and the
+// hydrostatic state is an exact fixed point of the discrete scheme.
 // The divergence is eq. 10's with the inter-particle velocity of eq. 8 in its consistent
 // form, u_ij_bar - u_i = mu_j (u_j - u_i) / (mu_i + mu_j), over the fluid neighbours, with the
 // correction matrix L_i of eq. 35 so that it stays exact for a linear field where the
@@ -31,6 +51,13 @@
 namespace ISPH
 {
 
+/// How the pressure of the wall and dummy particles enters (isphSchemes `wallPressure`).
+enum class WallPressure
+{
+    solved,
+    pairwise
+};
+
 class PressurePoissonEquation
 {
 public:
@@ -38,7 +65,8 @@ public:
     /// projection, `pCorr` (optional, default p's settings) for the correction sweeps of
     /// eq. 12. A pCorr of the same method as p (solver, preconditioner) shares p's solver
     /// object, so that the sweeps keep its preconditioner.
-    explicit PressurePoissonEquation(const Dictionary& solvers);
+    explicit PressurePoissonEquation(const Dictionary& solvers,
+                                     WallPressure wallPressure = WallPressure::pairwise);
 
     /// Assembles the matrix at the current positions (pattern and values; no allocation once
     /// the arrays have grown). `freeSurface` is null in a case without one.
@@ -52,13 +80,16 @@ public:
                    const std::vector<scalar>& w, scalar dt, vector g);
 
     /// Solves with the `p` solver, starting from `pressure` (warm start) and writing the
-    /// solution back into it for the unknown particles; free-surface particles get 0,
-    /// boundary particles are left alone.
+    /// solution back into it for the unknown particles; free-surface particles get 0, and so
+    /// do the boundary particles whose pressure is not solved.
     LinearSolver::SolveResult solve(std::vector<scalar>& pressure);
     /// The same for a pressure increment of a correction sweep, with the `pCorr` solver.
     LinearSolver::SolveResult solveCorrection(std::vector<scalar>& increment);
 
     std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
+    /// Per particle: 1 for a boundary particle whose pressure the last assembly made an
+    /// unknown (wallPressure solved), else 0.
+    const std::vector<char>& solvedWallPressure() const { return solvedWallPressure_; }
     /// RMS of the divergence of the last setSource (1/s).
     scalar divergenceRms() const { return divergenceRms_; }
     const LinearSolver& solver() const { return *solver_; }
@@ -69,6 +100,9 @@ public:
     const std::vector<int>& rowOf() const { return rowOf_; }
 
 private:
+    /// Whether row-particle i's row (a boundary row if `boundaryRow`) has a column for
+    /// neighbour j.
+    bool coupled(const ParticleSet& particles, bool boundaryRow, int j) const;
     /// Solves with `solver`, which keeps its preconditioner when `solvedThisMatrix` says it
     /// has solved the current matrix before (and then records that it has).
     LinearSolver::SolveResult solveWith(LinearSolver& solver, bool& solvedThisMatrix,
@@ -80,11 +114,15 @@ private:
     LinearSolver::Controls controls_{}, correctionControls_{};
     LinearSolver::SparseMatrix matrix_;
     Eigen::VectorXd rhs_, x_;
-    std::vector<int> rowOf_;      // particle -> row, -1 when not an unknown
-    std::vector<int> particleOf_; // row -> particle
-    std::vector<int> surface_;    // the Dirichlet (free-surface) fluid particles
+    std::vector<int> rowOf_;            // particle -> row, -1 when not an unknown
+    std::vector<int> particleOf_;       // row -> particle
+    std::vector<int> surface_;          // the Dirichlet (free-surface) fluid particles
+    std::vector<int> unsolvedBoundary_; // boundary particles without a row (P set to 0)
     std::vector<int> rowLength_;
+    std::vector<char> solvedWallPressure_;
     int rows_ = 0;
+    int fluidRows_ = 0; // rows [0, fluidRows_) are fluid particles, the rest boundary ones
+    WallPressure wallPressure_;
     bool singular_ = false;            // no Dirichlet node: pressure defined up to a constant
     bool pinned_ = false;              // singular, for a solver that needs the first unknown fixed
     bool dirichlet_ = false;           // a free surface: mirror terms, the matrix is not symmetric
@@ -102,8 +140,9 @@ private:
 /// P_j' = -P_j; on the surface the sum is scaled by eq. 18's curvature factor
 /// (FreeSurface::completeSupport). For a flat surface, point mirrors through s (the paper's
 /// Fig. 1) and plane mirrors give the same normal gradient, (2/m_s) sum_j A_sj P_sj_bar e_sj.
-/// Boundary neighbours take the Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of the
-/// projected velocity (u, w) (see above), so the gradient sees the wall condition.
+/// A boundary neighbour b takes its solved pressure where `solvedWallPressure` says the PPE
+/// solved it (see above), else the pairwise Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of
+/// the projected velocity (u, w).
 /// How the pressure gradient treats the surface and the walls: `mirrorParticles` whether the
 /// case has them on (FreeSurface::mirrorParticles); `smoothWallPairs` (isphSchemes
 /// `wallPressureGradient smooth`, the default) takes the P_i part of eq. 7's average for a wall
@@ -140,6 +179,7 @@ struct PressureGradientOptions
     bool smoothWallPairs = false;
     scalar wallSpacing = 0;
     bool consistent = false;
+    const std::vector<char>* solvedWallPressure = nullptr; // null: all pairwise
 };
 
 /// The lattice accelerations of the consistent form, kept between its two passes.
@@ -158,20 +198,30 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
                              std::vector<scalar>& ax, std::vector<scalar>& az,
                              PressureGradientWork* work = nullptr);
 
-/// P_i - P_b for the boundary neighbour b of particle i, pair k of the list (r_ib = r_i - r_b):
-/// G_ib . r_ib with G_ib = rho_i ((u_i - u_b).n_b / dt n_b + (g.t_b) t_b).
-inline scalar neumannPressureDifference(const NeighbourList& list, const ParticleSet& particles,
-                                        const std::vector<scalar>& u, const std::vector<scalar>& w,
-                                        scalar dt, vector g, std::size_t i, int k)
+/// P_i - P_b = G_ib . (dx, dz) for fluid i and boundary b at separation (dx, dz) = r_i - r_b,
+/// G_ib = rho_i ((u_i - u_b).n_b / dt n_b + (g.t_b) t_b); with (dx, dz) = r_b - r_i it is
+/// P_b - P_i.
+inline scalar neumannPressureDifference(const ParticleSet& particles, const std::vector<scalar>& u,
+                                        const std::vector<scalar>& w, scalar dt, vector g,
+                                        std::size_t i, std::size_t b, scalar dx, scalar dz)
 {
-    const int b = list.neighbour[k];
     const scalar nx = particles.wallNormalX[b];
     const scalar nz = particles.wallNormalZ[b];
     const scalar normal = ((u[i] - u[b]) * nx + (w[i] - w[b]) * nz) / dt;
     const scalar tangential = -g.x * nz + g.z * nx; // g . t with t = (-n_z, n_x)
     const scalar gx = normal * nx - tangential * nz;
     const scalar gz = normal * nz + tangential * nx;
-    return particles.rho[i] * (gx * list.dx[k] + gz * list.dz[k]);
+    return particles.rho[i] * (gx * dx + gz * dz);
+}
+
+/// The same for the boundary neighbour b of fluid particle i, pair k of the list.
+inline scalar neumannPressureDifference(const NeighbourList& list, const ParticleSet& particles,
+                                        const std::vector<scalar>& u, const std::vector<scalar>& w,
+                                        scalar dt, vector g, std::size_t i, int k)
+{
+    return neumannPressureDifference(particles, u, w, dt, g, i,
+                                     static_cast<std::size_t>(list.neighbour[k]), list.dx[k],
+                                     list.dz[k]);
 }
 
 } // namespace ISPH

@@ -187,7 +187,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         incompressibility.error("solverTolerance", "the sweeps' solver tolerance is now "
                                                    "solvers { pCorr { tolerance ...; } }");
     }
-    ppe_ = std::make_unique<PressurePoissonEquation>(solution_.subDict("solvers"));
+    const bool solvedWallPressure =
+        schemes_.getWordOrDefault("wallPressure", {"pairwise", "solved"}, "pairwise") == "solved";
+    ppe_ = std::make_unique<PressurePoissonEquation>(solution_.subDict("solvers"),
+                                                     solvedWallPressure ? WallPressure::solved
+                                                                        : WallPressure::pairwise);
     if (solution_.isDict("freeSurface"))
     {
         freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0());
@@ -197,6 +201,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         schemes_.getWordOrDefault("wallPressureGradient", {"smooth", "lattice"}, "smooth") ==
         "smooth";
     pressureGradient_.wallSpacing = domain_.dp;
+    pressureGradient_.solvedWallPressure =
+        solvedWallPressure ? &ppe_->solvedWallPressure() : nullptr;
     pressureGradient_.consistent =
         schemes_.getWordOrDefault("pressureGradient", {"symmetric", "consistent"}, "consistent") ==
         "consistent";
@@ -508,9 +514,15 @@ void IsphSolver::projection(scalar dt)
         result = ppe_->solve(particles_.p);
         if (clamp)
         {
-            for (auto& value : particles_.p)
+            // The fluid's pressure; a solved wall pressure above the free surface is negative
+            // (the hydrostatic extrapolation), and clamped it would pull the surface down the
+            // wall.
+            for (std::size_t i = 0; i < particles_.size(); ++i)
             {
-                value = std::max(value, 0.0);
+                if (particles_.kind[i] == ParticleKind::fluid)
+                {
+                    particles_.p[i] = std::max(particles_.p[i], 0.0);
+                }
             }
         }
     }
@@ -559,7 +571,10 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
             {
                 for (std::size_t i = 0; i < increment.size(); ++i)
                 {
-                    increment[i] = std::max(increment[i], -particles_.p[i]);
+                    if (particles_.kind[i] == ParticleKind::fluid)
+                    {
+                        increment[i] = std::max(increment[i], -particles_.p[i]);
+                    }
                 }
             }
             lastIterations_ += result.iterations;
@@ -721,7 +736,10 @@ void IsphSolver::write()
     std::filesystem::create_directories(case_.path(name));
     killPoint("timeFolderCreated"); // the kill tests: a time folder without particles.vtp
     output_ = particles_;           // reuses the arrays of the last write
-    extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
+    if (!pressureGradient_.solvedWallPressure)
+    {
+        extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
+    }
     surfaceOutput_.assign(fields_.freeSurface.begin(), fields_.freeSurface.end());
     std::vector<OutputField> arrays{{"freeSurface", &surfaceOutput_},
                                     {"numberDensity", &fields_.sigma}};

@@ -44,8 +44,10 @@ struct TankAtRest
 // Residual of the hydrostatic pressure rho g (z_s - z) (z_s: the free-surface row, where P = 0)
 // relative to the row's diagonal times rho g dp: below 1e-6 in every row more than 2h from the
 // side walls (walls, surface and mirrors are exact there), below 1e-2 at the contact lines;
-// the solved pressure within 5e-4 rho g H everywhere.
-TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
+// the solved pressure within 5e-4 rho g H everywhere. With `wallPressure solved` the wall and
+// dummy particles below the surface row are unknowns too, and their rows and pressures are
+// held to the same bounds.
+static void checkHydrostaticRows(WallPressure wallPressure)
 {
     TankAtRest setup;
     const Phases phases(setup.transport);
@@ -78,10 +80,19 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
     EXPECT_EQ(flagged, 40u); // the top row
     surface.completeSupport(list, particles, fields);
 
-    PressurePoissonEquation ppe(setup.solvers);
+    PressurePoissonEquation ppe(setup.solvers, wallPressure);
     ppe.assemble(list, particles, fields, &surface);
     ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
     const scalar surfaceLevel = 0.195;
+    const std::size_t fluidUnknowns = particles.count(ParticleKind::fluid) - flagged;
+    if (wallPressure == WallPressure::solved)
+    {
+        EXPECT_GT(ppe.unknowns(), fluidUnknowns); // the boundary rows
+    }
+    else
+    {
+        EXPECT_EQ(ppe.unknowns(), fluidUnknowns);
+    }
     Eigen::VectorXd hydrostatic(ppe.matrix().rows());
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -116,13 +127,23 @@ TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRow)
     scalar error = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        if (particles.kind[i] == ParticleKind::fluid)
+        if (particles.kind[i] == ParticleKind::fluid || ppe.solvedWallPressure()[i])
         {
             error = std::max(error,
                              std::abs(pressure[i] - 1000 * 9.81 * (surfaceLevel - particles.z[i])));
         }
     }
     EXPECT_LT(error, 5e-4 * 1000 * 9.81 * 0.2);
+}
+
+TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRowWithPairwiseWalls)
+{
+    checkHydrostaticRows(WallPressure::pairwise);
+}
+
+TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRowWithSolvedWalls)
+{
+    checkHydrostaticRows(WallPressure::solved);
 }
 
 // solvers { p { ... } pCorr { $p; tolerance 1e-2; } }: the sweeps get pCorr's stopping rule;
