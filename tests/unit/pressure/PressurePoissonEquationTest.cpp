@@ -224,3 +224,63 @@ TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
     EXPECT_LT(difference, 1e-8 * largest);
     EXPECT_NEAR(mean, 0.0, 1e-10 * largest);
 }
+
+// A closed tank full of water at rest (walls all round, `open ()`, no free surface) with
+// `wallPressure solved`: the system is singular (no Dirichlet node) and the wall and dummy
+// particles are unknowns too. BiCGSTAB on the singular system and BoomerAMG (with its first unknown
+// fixed) must both return the hydrostatic pressure up to a constant, fluid and solved boundary
+// particles alike, within 1e-6 rho g H.
+TEST(PressurePoissonEquation, ClosedTankWithSolvedWallsIsHydrostaticWithEitherSolver)
+{
+    const Dictionary transport = Dictionary::readString(
+        "phases (water); water { rho 1000; nu 1e-6; }", "constant/transportProperties");
+    const Dictionary blocks = Dictionary::readString(
+        "dp 0.01; fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }"
+        "walls { tank { type tank; min (0 0); max (0.2 0.2); open (); } }",
+        "system/blockParticlesDict");
+    const Phases phases(transport);
+    const vector g{0, -9.81};
+    BlockParticles builder(blocks, phases, g);
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const Discretisation discretisation(
+        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), domain.dp);
+    discretisation.setMasses(particles, phases);
+    NeighbourList list(domain, discretisation.table());
+    list.setGradientScale(discretisation.gradientScale());
+    list.build(particles);
+    ParticleFields fields;
+    fields.resize(particles.size());
+    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                         fields.sigma);
+    const scalar dt = 1e-3;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        fields.mu[i] = 1e-3;
+        particles.w[i] = particles.kind[i] == ParticleKind::fluid ? g.z * dt : 0.0;
+    }
+    const char* const solvers[2] = {"p { solver BiCGSTAB; tolerance 1e-12; maxIter 5000; }",
+                                    "p { solver BoomerAMG; tolerance 1e-12; maxIter 200; }"};
+    for (const char* solverDict : solvers)
+    {
+        PressurePoissonEquation ppe(Dictionary::readString(solverDict, "solvers"),
+                                    WallPressure::solved);
+        ppe.assemble(list, particles, fields, nullptr);
+        ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
+        EXPECT_GT(ppe.unknowns(), particles.count(ParticleKind::fluid)) << solverDict;
+        std::vector<scalar> pressure(particles.size(), 0.0);
+        EXPECT_TRUE(ppe.solve(pressure).converged) << solverDict;
+        // P + rho g z is the same constant at every solved particle.
+        scalar low = 1e300, high = -1e300;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (ppe.rowOf()[i] >= 0)
+            {
+                const scalar level = pressure[i] + 1000 * 9.81 * particles.z[i];
+                low = std::min(low, level);
+                high = std::max(high, level);
+            }
+        }
+        EXPECT_LT(high - low, 1e-6 * 1000 * 9.81 * 0.2) << solverDict;
+    }
+}
