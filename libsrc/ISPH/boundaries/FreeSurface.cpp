@@ -12,7 +12,8 @@ namespace ISPH
 FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
     : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0),
       mirrorParticles_(dict.getOrDefault<bool>("mirrorParticles", true)),
-      clampNegativePressure_(dict.getOrDefault<bool>("clampNegativePressure", true))
+      clampNegativePressure_(dict.getOrDefault<bool>("clampNegativePressure", true)),
+      curvatureFactor_(dict.getOrDefault<bool>("curvatureFactor", true))
 {
     if (!(gamma_ > 0 && gamma_ < 1))
     {
@@ -119,8 +120,9 @@ void FreeSurface::completeSupport(const NeighbourList& list, ParticleSet& partic
                           [&](std::size_t, scalar, scalar, scalar, scalar W, scalar)
                           { completedSigma_[i] += W; });
         }
-        fields.curvature[i] =
-            fields.freeSurface[i] ? std::clamp(sigma0_ / completedSigma_[i], 0.5, 2.0) : 1.0;
+        fields.curvature[i] = fields.freeSurface[i] && curvatureFactor_
+                                  ? std::clamp(sigma0_ / completedSigma_[i], 0.5, 2.0)
+                                  : 1.0;
     }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)

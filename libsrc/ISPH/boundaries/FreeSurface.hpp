@@ -4,7 +4,8 @@
 // sigma* <= gamma sigma0, is a free-surface particle and gets the Dirichlet condition P = 0.
 // Only fluid particles are tested. The freeSurface sub-dictionary of system/isphSolution
 // switches it on:
-//   freeSurface { densityRatio 0.95; mirrorParticles true; clampNegativePressure true; }
+//   freeSurface { densityRatio 0.95; mirrorParticles true; clampNegativePressure true;
+//                 curvatureFactor true; }
 
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/fields/ParticleFields.hpp"
@@ -20,9 +21,9 @@ namespace ISPH
 class FreeSurface
 {
 public:
-    /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)), `mirrorParticles`
-    /// and `clampNegativePressure` (both default true) from the freeSurface sub-dictionary of
-    /// system/isphSolution.
+    /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)), `mirrorParticles`,
+    /// `clampNegativePressure` and `curvatureFactor` (all default true) from the freeSurface
+    /// sub-dictionary of system/isphSolution.
     FreeSurface(const Dictionary& dict, scalar sigma0);
 
     /// Flags the particles (fields.freeSurface) and gives the flagged ones their outward
@@ -36,7 +37,10 @@ public:
     /// the inter-particle averages see a complete support; and gives the surface particles
     /// eq. 18's curvature factor c_s = sum W_std / sum W = sigma0 / sigma_s (with the mirrors),
     /// 1 on a flat surface, clamped to [0.5, 2]. Without mirror particles only the
-    /// curvature factor is set (from sigma alone).
+    /// curvature factor is set (from sigma alone). With `curvatureFactor false` it is 1: the
+    /// factor follows the particles' disorder as much as the surface's curvature, and on the
+    /// periodicWave tutorial over 8 s (a/h = 0.1) the surface noise it feeds grew to 0.13 m/s,
+    /// where without it the noise stays at 0.03 m/s (README.md, "Standing wave").
     void completeSupport(const NeighbourList& list, ParticleSet& particles, ParticleFields& fields);
 
     scalar densityRatio() const { return gamma_; }
@@ -51,6 +55,7 @@ private:
     scalar sigma0_;
     bool mirrorParticles_;
     bool clampNegativePressure_;
+    bool curvatureFactor_; // eq. 18's factor on the surface particles' pressure gradient
     std::vector<scalar> completedSigma_; // sigma with the mirrors, before it replaces sigma
 };
 

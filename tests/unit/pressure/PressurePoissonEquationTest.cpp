@@ -284,3 +284,61 @@ TEST(PressurePoissonEquation, ClosedTankWithSolvedWallsIsHydrostaticWithEitherSo
         EXPECT_LT(high - low, 1e-6 * 1000 * 9.81 * 0.2) << solverDict;
     }
 }
+
+// Eq. 18's curvature factor on a bumped surface: one surface particle of the tank at rest
+// raised by dp/2 changes its neighbours' completed sigma, so with the factor (the default)
+// some surface particle gets c_s != 1 (by more than 1%); with `curvatureFactor false` every
+// surface particle keeps c_s = 1 exactly.
+TEST(PressurePoissonEquation, CurvatureFactorFollowsTheSurfaceOnlyWhenSwitchedOn)
+{
+    TankAtRest setup;
+    const Phases phases(setup.transport);
+    BlockParticles builder(setup.blocks, phases, vector{0, -9.81});
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const Discretisation discretisation(setup.kernelDict, domain.dp);
+    discretisation.setMasses(particles, phases);
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == ParticleKind::fluid && std::abs(particles.x[i] - 0.205) < 1e-9 &&
+            particles.z[i] > particles.z[top])
+        {
+            top = i;
+        }
+    }
+    particles.z[top] += 0.5 * domain.dp;
+    NeighbourList list(domain, discretisation.table());
+    list.setGradientScale(discretisation.gradientScale());
+    list.build(particles);
+    for (const bool factor : {true, false})
+    {
+        ParticleFields fields;
+        fields.resize(particles.size());
+        computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                             fields.sigma);
+        FreeSurface surface(Dictionary::readString(std::string("densityRatio 0.95; ") +
+                                                       "curvatureFactor " +
+                                                       (factor ? "true;" : "false;"),
+                                                   "freeSurface"),
+                            discretisation.sigma0());
+        ASSERT_GT(surface.detect(list, particles, fields), 0u);
+        surface.completeSupport(list, particles, fields);
+        scalar largest = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (fields.freeSurface[i])
+            {
+                largest = std::max(largest, std::abs(fields.curvature[i] - 1));
+            }
+        }
+        if (factor)
+        {
+            EXPECT_GT(largest, 0.01);
+        }
+        else
+        {
+            EXPECT_EQ(largest, 0.0);
+        }
+    }
+}
