@@ -39,6 +39,53 @@ struct TankAtRest
         Dictionary::readString("p { solver BiCGSTAB; tolerance 1e-10; }", "solvers");
 };
 
+/// Water, rho 1000 kg/m^3, nu 1e-6 m^2/s.
+const Phases& water()
+{
+    static const Dictionary transport = Dictionary::readString(
+        "phases (water); water { rho 1000; nu 1e-6; }", "constant/transportProperties");
+    static const Phases phases(transport);
+    return phases;
+}
+
+/// The hybrid kernel at h = 1.3 dp over `particles`: masses, neighbour list and number density.
+struct Neighbourhood
+{
+    Neighbourhood(const Domain& domain, ParticleSet& particles, const Phases& phases)
+        : discretisation(
+              Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"),
+              domain.dp),
+          list(domain, discretisation.table())
+    {
+        discretisation.setMasses(particles, phases);
+        list.setGradientScale(discretisation.gradientScale());
+        list.build(particles);
+        fields.resize(particles.size());
+        computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                             fields.sigma);
+    }
+    const Discretisation discretisation;
+    NeighbourList list;
+    ParticleFields fields;
+};
+
+/// Water particles of the blockParticlesDict `blocks` under gravity g, with their
+/// neighbourhood.
+struct Scene
+{
+    Scene(const std::string& blocks, vector g)
+        : blockDict(Dictionary::readString(blocks, "system/blockParticlesDict")),
+          builder(blockDict, water(), g), particles(builder.generate()), domain(builder.domain()),
+          around(domain, particles, water())
+    {
+    }
+    const Dictionary blockDict;
+    BlockParticles builder;
+    ParticleSet particles;
+    const Domain domain;
+    Neighbourhood around;
+};
+
 } // namespace
 
 // Residual of the hydrostatic pressure rho g (z_s - z) (z_s: the free-surface row, where P = 0)
@@ -173,26 +220,13 @@ TEST(PressurePoissonEquation, CorrectionSolverFromPCorr)
 // BiCGSTAB's on the singular system.
 TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
 {
-    const Dictionary transport = Dictionary::readString(
-        "phases (water); water { rho 1000; nu 1e-6; }", "constant/transportProperties");
-    const Dictionary blocks = Dictionary::readString(
-        "dp 0.01; domain { min (0 0); max (0.2 0.2); periodic (x z); }"
-        "fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }",
-        "system/blockParticlesDict");
-    const Phases phases(transport);
-    BlockParticles builder(blocks, phases, vector{});
-    ParticleSet particles = builder.generate();
-    const Domain domain = builder.domain();
-    const Discretisation discretisation(
-        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), domain.dp);
-    discretisation.setMasses(particles, phases);
-    NeighbourList list(domain, discretisation.table());
-    list.setGradientScale(discretisation.gradientScale());
-    list.build(particles);
-    ParticleFields fields;
-    fields.resize(particles.size());
-    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
-                         fields.sigma);
+    Scene scene("dp 0.01; domain { min (0 0); max (0.2 0.2); periodic (x z); }"
+                "fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }",
+                vector{});
+    ParticleSet& particles = scene.particles;
+    Neighbourhood& around = scene.around;
+    NeighbourList& list = around.list;
+    ParticleFields& fields = around.fields;
     // A divergent velocity whose divergence has zero mean over the box.
     const scalar k = 2 * pi / 0.2;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -232,27 +266,14 @@ TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
 // particles alike, within 1e-6 rho g H.
 TEST(PressurePoissonEquation, ClosedTankWithSolvedWallsIsHydrostaticWithEitherSolver)
 {
-    const Dictionary transport = Dictionary::readString(
-        "phases (water); water { rho 1000; nu 1e-6; }", "constant/transportProperties");
-    const Dictionary blocks = Dictionary::readString(
-        "dp 0.01; fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }"
-        "walls { tank { type tank; min (0 0); max (0.2 0.2); open (); } }",
-        "system/blockParticlesDict");
-    const Phases phases(transport);
     const vector g{0, -9.81};
-    BlockParticles builder(blocks, phases, g);
-    ParticleSet particles = builder.generate();
-    const Domain domain = builder.domain();
-    const Discretisation discretisation(
-        Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), domain.dp);
-    discretisation.setMasses(particles, phases);
-    NeighbourList list(domain, discretisation.table());
-    list.setGradientScale(discretisation.gradientScale());
-    list.build(particles);
-    ParticleFields fields;
-    fields.resize(particles.size());
-    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
-                         fields.sigma);
+    Scene scene("dp 0.01; fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }"
+                "walls { tank { type tank; min (0 0); max (0.2 0.2); open (); } }",
+                g);
+    ParticleSet& particles = scene.particles;
+    Neighbourhood& around = scene.around;
+    NeighbourList& list = around.list;
+    ParticleFields& fields = around.fields;
     const scalar dt = 1e-3;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
