@@ -48,9 +48,10 @@ inline scalar laplacianWeight(const NeighbourList& list, const ParticleSet& part
 }
 } // namespace
 
-bool PressurePoissonEquation::coupled(const ParticleSet& particles, bool boundaryRow, int j) const
+bool PressurePoissonEquation::inRow(const ParticleSet& particles, bool boundaryRow, int j) const
 {
-    return rowOf_[j] >= 0 && !(boundaryRow && particles.kind[j] != ParticleKind::fluid);
+    const bool fluid = particles.kind[j] == ParticleKind::fluid;
+    return boundaryRow ? fluid && rowOf_[j] >= 0 : fluid || rowOf_[j] >= 0;
 }
 
 PressurePoissonEquation::PressurePoissonEquation(const Dictionary& solvers,
@@ -101,7 +102,6 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
     // its support, none of them on the free surface. The others keep P = 0 (the gradient gives
     // them the pairwise pressure).
     fluidRows_ = rows_;
-    solvedWallPressure_.assign(n, 0);
     unsolvedBoundary_.clear();
     for (std::size_t b = 0; b < n && wallPressure_ == WallPressure::solved; ++b)
     {
@@ -118,8 +118,7 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
                 (rowOf_[f] >= 0 ? unknown : surface) = true;
             }
         }
-        solvedWallPressure_[b] = unknown && !surface;
-        if (solvedWallPressure_[b])
+        if (unknown && !surface)
         {
             rowOf_[b] = rows_++;
             particleOf_.push_back(static_cast<int>(b));
@@ -144,7 +143,8 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         int length = 1;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
-            length += coupled(particles, boundaryRow, list.neighbour[k]) ? 1 : 0;
+            const int j = list.neighbour[k];
+            length += inRow(particles, boundaryRow, j) && rowOf_[j] >= 0 ? 1 : 0;
         }
         rowLength_[row] = length;
     }
@@ -172,11 +172,8 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         const bool boundaryRow = row >= fluidRows_;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
-            // A fluid row: its fluid neighbours (a Dirichlet one adds to the diagonal only) and
-            // its solved boundary neighbours; a boundary row: its unknown fluid neighbours.
             const int j = list.neighbour[k];
-            const bool boundary = particles.kind[j] != ParticleKind::fluid;
-            if (boundaryRow ? !coupled(particles, true, j) : boundary && rowOf_[j] < 0)
+            if (!inRow(particles, boundaryRow, j))
             {
                 continue;
             }
@@ -275,7 +272,7 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
             for (int k = list.start[i]; k < list.start[i + 1]; ++k)
             {
                 const int f = list.neighbour[k];
-                if (particles.kind[f] == ParticleKind::fluid && rowOf_[f] >= 0)
+                if (inRow(particles, true, f))
                 {
                     neumann += boundaryLaplacianWeight(list, particles, fields, i, k) *
                                neumannPressureDifference(particles, u, w, dt, g, f, i, list.dx[k],
@@ -472,8 +469,7 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
             const bool boundary = particles.kind[j] != ParticleKind::fluid;
             // On the surface the wall carries no hydrostatic column (g left out): an isolated
             // particle running along a wall must still fall.
-            const bool pairwise =
-                boundary && (!options.solvedWallPressure || !(*options.solvedWallPressure)[j]);
+            const bool pairwise = boundary && (!options.wallRows || (*options.wallRows)[j] < 0);
             const scalar pj = pairwise
                                   ? pressure[i] - neumannPressureDifference(list, particles, u, w,
                                                                             dt, wallGravity, i, k)

@@ -87,9 +87,7 @@ public:
     LinearSolver::SolveResult solveCorrection(std::vector<scalar>& increment);
 
     std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
-    /// Per particle: 1 for a boundary particle whose pressure the last assembly made an
-    /// unknown (wallPressure solved), else 0.
-    const std::vector<char>& solvedWallPressure() const { return solvedWallPressure_; }
+    WallPressure wallPressure() const { return wallPressure_; }
     /// RMS of the divergence of the last setSource (1/s).
     scalar divergenceRms() const { return divergenceRms_; }
     const LinearSolver& solver() const { return *solver_; }
@@ -100,9 +98,11 @@ public:
     const std::vector<int>& rowOf() const { return rowOf_; }
 
 private:
-    /// Whether row-particle i's row (a boundary row if `boundaryRow`) has a column for
-    /// neighbour j.
-    bool coupled(const ParticleSet& particles, bool boundaryRow, int j) const;
+    /// Whether neighbour j enters a row (a boundary row if `boundaryRow`): a fluid row takes
+    /// its fluid neighbours (a Dirichlet one on the diagonal only) and its solved boundary
+    /// neighbours, a boundary row its unknown fluid neighbours. It has a column where
+    /// rowOf_[j] >= 0.
+    bool inRow(const ParticleSet& particles, bool boundaryRow, int j) const;
     /// Solves with `solver`, which keeps its preconditioner when `solvedThisMatrix` says it
     /// has solved the current matrix before (and then records that it has).
     LinearSolver::SolveResult solveWith(LinearSolver& solver, bool& solvedThisMatrix,
@@ -119,7 +119,6 @@ private:
     std::vector<int> surface_;          // the Dirichlet (free-surface) fluid particles
     std::vector<int> unsolvedBoundary_; // boundary particles without a row (P set to 0)
     std::vector<int> rowLength_;
-    std::vector<char> solvedWallPressure_;
     int rows_ = 0;
     int fluidRows_ = 0; // rows [0, fluidRows_) are fluid particles, the rest boundary ones
     WallPressure wallPressure_;
@@ -140,8 +139,8 @@ private:
 /// P_j' = -P_j; on the surface the sum is scaled by eq. 18's curvature factor
 /// (FreeSurface::completeSupport). For a flat surface, point mirrors through s (the paper's
 /// Fig. 1) and plane mirrors give the same normal gradient, (2/m_s) sum_j A_sj P_sj_bar e_sj.
-/// A boundary neighbour b takes its solved pressure where `solvedWallPressure` says the PPE
-/// solved it (see above), else the pairwise Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of
+/// A boundary neighbour b takes its solved pressure where `wallRows` (the PPE's rowOf()) gives it
+/// a row (see above), else the pairwise Neumann pressure P_b = P_i + G_ib . (r_b - r_i) of
 /// the projected velocity (u, w).
 /// How the pressure gradient treats the surface and the walls: `mirrorParticles` whether the
 /// case has them on (FreeSurface::mirrorParticles); `smoothWallPairs` (isphSchemes
@@ -179,7 +178,7 @@ struct PressureGradientOptions
     bool smoothWallPairs = false;
     scalar wallSpacing = 0;
     bool consistent = false;
-    const std::vector<char>* solvedWallPressure = nullptr; // null: all pairwise
+    const std::vector<int>* wallRows = nullptr; // the PPE's rowOf(); null: all pairwise
 };
 
 /// The lattice accelerations of the consistent form, kept between its two passes.

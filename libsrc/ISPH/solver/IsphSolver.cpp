@@ -201,8 +201,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
         schemes_.getWordOrDefault("wallPressureGradient", {"smooth", "lattice"}, "smooth") ==
         "smooth";
     pressureGradient_.wallSpacing = domain_.dp;
-    pressureGradient_.solvedWallPressure =
-        solvedWallPressure ? &ppe_->solvedWallPressure() : nullptr;
+    pressureGradient_.wallRows = &ppe_->rowOf(); // boundary particles have rows only if solved
     pressureGradient_.consistent =
         schemes_.getWordOrDefault("pressureGradient", {"symmetric", "consistent"}, "consistent") ==
         "consistent";
@@ -736,7 +735,7 @@ void IsphSolver::write()
     std::filesystem::create_directories(case_.path(name));
     killPoint("timeFolderCreated"); // the kill tests: a time folder without particles.vtp
     output_ = particles_;           // reuses the arrays of the last write
-    if (!pressureGradient_.solvedWallPressure)
+    if (ppe_->wallPressure() == WallPressure::pairwise)
     {
         extrapolateBoundaryPressure(*neighbours_, particles_, g_, output_.p);
     }

@@ -174,7 +174,7 @@ static void checkHydrostaticRows(WallPressure wallPressure)
     scalar error = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        if (particles.kind[i] == ParticleKind::fluid || ppe.solvedWallPressure()[i])
+        if (particles.kind[i] == ParticleKind::fluid || ppe.rowOf()[i] >= 0)
         {
             error = std::max(error,
                              std::abs(pressure[i] - 1000 * 9.81 * (surfaceLevel - particles.z[i])));
