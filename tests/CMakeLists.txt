@@ -48,3 +48,8 @@ add_test(NAME fuzzReplay.particleFile.seeds
 set_tests_properties(fuzzReplay.dictionary.regression fuzzReplay.dictionary.tutorialSeeds
                      fuzzReplay.particleFile.regression fuzzReplay.particleFile.seeds
                      PROPERTIES LABELS "unit;fuzz" TIMEOUT 300)
+
+# Every tutorial's ParaView view (pvView.py) on its start state; skipped (exit 77) when no
+# ParaView is found (etc/paraview/installParaView).
+add_test(NAME paraview.tutorialViews COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/pvViews.sh)
+set_tests_properties(paraview.tutorialViews PROPERTIES LABELS paraview SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -87,7 +87,7 @@ std::function<void(TutorialCase&)> particles(std::function<void(ParticleSet&)> e
     };
 }
 
-/// Changes the bytes of 0/particles.vtp.
+/// Changes the bytes of 0/particles.vtp as blockParticles wrote it (inline base64 arrays).
 std::function<void(TutorialCase&)> particleBytes(std::function<void(std::string&)> edit)
 {
     return [=](TutorialCase& tutorial)
@@ -96,6 +96,24 @@ std::function<void(TutorialCase&)> particleBytes(std::function<void(std::string&
         edit(bytes);
         overwrite(tutorial, "0/particles.vtp", bytes);
     };
+}
+
+/// The same for 0/particles.vtp first written again with appended raw data, as the suite
+/// wrote before 2026-12 (and still reads).
+std::function<void(TutorialCase&)> rawParticleBytes(std::function<void(std::string&)> edit)
+{
+    return [=](TutorialCase& tutorial)
+    {
+        const std::string path = tutorial.path("0/particles.vtp");
+        writeParticles(path, readParticles(path), 0.0, {}, 0, ParticleFileEncoding::appendedRaw);
+        particleBytes(edit)(tutorial);
+    };
+}
+
+/// The offset of the first inline array's base64 text in a particle file's bytes.
+std::size_t inlineData(const std::string& bytes)
+{
+    return bytes.find('>', bytes.find("format=\"binary\"")) + 1;
 }
 
 /// The offset of the appended binary data in a particle file's bytes.
@@ -617,15 +635,15 @@ std::vector<Malformed> catalogue()
          {"0/particles.vtp' is not a readable VTK PolyData (.vtp) file"}},
         {"ParticleFileTruncatedInXml",
          foam,
-         particleBytes([](std::string& bytes) { bytes.resize(appendedData(bytes) / 2); }),
+         rawParticleBytes([](std::string& bytes) { bytes.resize(appendedData(bytes) / 2); }),
          {"0/particles.vtp: truncated or corrupted: VTK: Error parsing XML"}},
         {"ParticleFileTruncatedInData",
          foam,
-         particleBytes([](std::string& bytes) { bytes.resize(bytes.size() * 3 / 4); }),
+         rawParticleBytes([](std::string& bytes) { bytes.resize(bytes.size() * 3 / 4); }),
          {"0/particles.vtp: truncated or corrupted: array '", "past the end of the file"}},
         {"ParticleFileBlockHeaderCorrupted",
          foam,
-         particleBytes(
+         rawParticleBytes(
              [](std::string& bytes)
              {
                  // Every header and block from a third of the data on (VTK read the block
@@ -638,7 +656,7 @@ std::vector<Malformed> catalogue()
          {"0/particles.vtp: truncated or corrupted: array '"}},
         {"ParticleFileCompressedDataCorrupted",
          foam,
-         particleBytes(
+         rawParticleBytes(
              [](std::string& bytes)
              {
                  // Inside the compressed velocity data, past its block header.
@@ -649,6 +667,20 @@ std::vector<Malformed> catalogue()
                  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(u + 20), 16, '\xa5');
              }),
          {"0/particles.vtp: truncated or corrupted: VTK: Zlib error while uncompressing data"}},
+        {"ParticleFileInlineTruncatedInData",
+         foam,
+         particleBytes([](std::string& bytes) { bytes.resize(bytes.size() * 3 / 4); }),
+         {"0/particles.vtp: truncated or corrupted: array '", "past the end of the array"}},
+        {"ParticleFileInlineBlockHeaderCorrupted",
+         foam,
+         particleBytes(
+             [](std::string& bytes)
+             {
+                 // The first array's block count as large as its header allows ("/////w" is
+                 // the bytes 0xff 0xff 0xff 0xff in base64).
+                 bytes.replace(inlineData(bytes), 6, "/////w");
+             }),
+         {"0/particles.vtp: truncated or corrupted: array 'TimeValue' has a compression header"}},
         {"ParticleFileVertexCountHuge",
          foam,
          particleBytes(

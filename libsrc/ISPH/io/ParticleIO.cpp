@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -327,21 +328,79 @@ void checkArrayTypes(const std::string& path)
     }
 }
 
-/// Checks the appended binary data of a VTK XML file against the file before VTK reads it.
-/// VTK trusts the block counts and sizes in the data headers: a corrupted count makes it
-/// allocate without bound (the run hangs or exhausts the memory instead of stopping with an
-/// error), and a truncated file is read past its end. Files without appended raw data are
-/// left to VTK.
-void checkAppendedData(const std::string& path)
+/// The bytes of base64 text (whitespace skipped), decoded group by group, so that the
+/// separately encoded header and data of a compressed inline array (each with its own padding)
+/// decode as one. Stops at the first character that is not base64.
+std::string decodeBase64(const std::string& text, std::size_t begin, std::size_t end)
+{
+    const auto value = [](char c) -> int
+    {
+        if (c >= 'A' && c <= 'Z')
+            return c - 'A';
+        if (c >= 'a' && c <= 'z')
+            return c - 'a' + 26;
+        if (c >= '0' && c <= '9')
+            return c - '0' + 52;
+        if (c == '+')
+            return 62;
+        if (c == '/')
+            return 63;
+        return c == '=' ? -2 : -1;
+    };
+    std::string bytes;
+    int group[4];
+    int filled = 0;
+    for (std::size_t at = begin; at < end; ++at)
+    {
+        const char c = text[at];
+        if (c == ' ' || c == '\n' || c == '\r' || c == '\t')
+        {
+            continue;
+        }
+        const int v = value(c);
+        if (v == -1)
+        {
+            break;
+        }
+        group[filled++] = v;
+        if (filled < 4)
+        {
+            continue;
+        }
+        filled = 0;
+        if (group[0] < 0 || group[1] < 0)
+        {
+            break;
+        }
+        bytes.push_back(static_cast<char>((group[0] << 2) | (group[1] >> 4)));
+        if (group[2] >= 0)
+        {
+            bytes.push_back(static_cast<char>(((group[1] & 15) << 4) | (group[2] >> 2)));
+            if (group[3] >= 0)
+            {
+                bytes.push_back(static_cast<char>(((group[2] & 3) << 6) | group[3]));
+            }
+        }
+    }
+    return bytes;
+}
+
+/// Checks the binary data of a VTK XML file against the file before VTK reads it, for both
+/// layouts: appended raw bytes (what the suite wrote before it wrote inline base64; VTK's own
+/// default) and inline base64 (format="binary", what writeParticles writes). VTK trusts the
+/// block counts and sizes in the data headers: a corrupted count makes it allocate without
+/// bound (the run hangs or exhausts the memory instead of stopping with an error), and a
+/// truncated file is read past its end. Appended base64 data is left to VTK.
+void checkBinaryData(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
-    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
-    // The XML part, up to the '_' that starts the appended data.
+    const auto fileSize = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+    // The XML part: up to the '_' that starts appended data, or the whole file.
     std::string head;
     std::size_t marker = std::string::npos;
     std::size_t appended = std::string::npos;
-    char buffer[4096];
-    while (head.size() < (1u << 20) && in.read(buffer, sizeof buffer).gcount() > 0)
+    char buffer[65536];
+    while (in.read(buffer, sizeof buffer).gcount() > 0)
     {
         head.append(buffer, static_cast<std::size_t>(in.gcount()));
         appended = head.find("<AppendedData");
@@ -351,17 +410,11 @@ void checkAppendedData(const std::string& path)
             break;
         }
     }
-    if (appended == std::string::npos || marker == std::string::npos)
-    {
-        return;
-    }
-    const std::string appendedTag = head.substr(appended, marker - appended);
-    if (appendedTag.find("encoding=\"raw\"") == std::string::npos)
-    {
-        return;
-    }
-    const std::string xml = head.substr(0, appended);
-    const std::uint64_t start = marker + 1;
+    const bool raw =
+        appended != std::string::npos && marker != std::string::npos &&
+        head.substr(appended, marker - appended).find("encoding=\"raw\"") != std::string::npos;
+    const std::string xml = appended == std::string::npos ? head : head.substr(0, appended);
+    const std::uint64_t start = raw ? marker + 1 : 0;
     std::smatch match;
     const std::uint64_t headerSize =
         std::regex_search(xml, match, std::regex("header_type=\"UInt64\"")) ? 8 : 4;
@@ -370,16 +423,27 @@ void checkAppendedData(const std::string& path)
 
     const auto corrupted = [&](const std::string& array, const std::string& what)
     { throw FatalError(path + ": truncated or corrupted: array '" + array + "' " + what); };
+    // An array's data: the file from `start` (raw appended) or its decoded inline text.
+    std::string inlineBytes;
+    std::uint64_t size = fileSize;
     const auto readHeader = [&](const std::string& array, std::uint64_t position)
     {
         if (position + headerSize > size)
         {
-            corrupted(array,
-                      "has its data past the end of the file (" + std::to_string(size) + " bytes)");
+            corrupted(array, "has its data past the end of the " +
+                                 (raw ? "file (" + std::to_string(size) + " bytes)"
+                                      : "array (" + std::to_string(size) + " bytes)"));
         }
         std::uint64_t value = 0;
-        in.seekg(static_cast<std::streamoff>(position));
-        in.read(reinterpret_cast<char*>(&value), static_cast<std::streamsize>(headerSize));
+        if (raw)
+        {
+            in.seekg(static_cast<std::streamoff>(position));
+            in.read(reinterpret_cast<char*>(&value), static_cast<std::streamsize>(headerSize));
+        }
+        else
+        {
+            std::memcpy(&value, inlineBytes.data() + position, headerSize);
+        }
         return value;
     };
 
@@ -390,6 +454,7 @@ void checkAppendedData(const std::string& path)
                              "Strips|Polys|Piece)\\b([^>]*)>");
     const std::regex nameAttribute("\\bName=\"([^\"]*)\"");
     const std::regex offsetAttribute("\\boffset=\"\\s*([0-9]+)\\s*\"");
+    const std::regex binaryAttribute("\\bformat=\"binary\"");
     const std::regex typeAttribute("\\btype=\"([A-Za-z0-9]+)\"");
     const std::regex componentsAttribute("\\bNumberOfComponents=\"\\s*([0-9]+)\\s*\"");
     const std::regex countAttribute(
@@ -397,12 +462,20 @@ void checkAppendedData(const std::string& path)
     std::map<std::string, std::uint64_t> counts; // of the current piece
     std::string section;
     std::uint64_t total = 0; // uncompressed bytes of all arrays
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), element);
-         it != std::sregex_iterator(); ++it)
+    bool allBinary = true;   // no array in ASCII (or appended base64), which `total` misses
+    // Tag by tag (a regex search over the whole file would scan the inline base64 text too).
+    for (std::size_t at = xml.find('<'); at != std::string::npos; at = xml.find('<', at + 1))
     {
-        const bool closing = (*it)[1] == "/";
-        const std::string tag = (*it)[2];
-        const std::string attributes = (*it)[3];
+        const std::size_t tagEnd = std::min(xml.find('>', at), xml.size() - 1);
+        std::smatch it;
+        const std::string candidate = xml.substr(at, tagEnd + 1 - at);
+        if (!std::regex_match(candidate, it, element))
+        {
+            continue;
+        }
+        const bool closing = it[1] == "/";
+        const std::string tag = it[2];
+        const std::string attributes = it[3];
         if (tag == "Piece" && !closing)
         {
             counts.clear();
@@ -419,14 +492,24 @@ void checkAppendedData(const std::string& path)
             section = closing ? "" : tag;
             continue;
         }
-        if (!std::regex_search(attributes, match, offsetAttribute))
+        std::uint64_t position = 0;
+        if (raw && std::regex_search(attributes, match, offsetAttribute))
         {
+            position = start + std::stoull(match[1]);
+        }
+        else if (std::regex_search(attributes, match, binaryAttribute))
+        {
+            const std::size_t text = tagEnd + 1;
+            inlineBytes = decodeBase64(xml, text, std::min(xml.find('<', text), xml.size()));
+            size = inlineBytes.size();
+        }
+        else
+        {
+            allBinary = false;
             continue;
         }
-        const std::uint64_t offset = std::stoull(match[1]);
         const std::string name =
             std::regex_search(attributes, match, nameAttribute) ? match[1].str() : "?";
-        const std::uint64_t position = start + offset;
         std::uint64_t bytes = 0; // uncompressed
         if (compressed)
         {
@@ -450,7 +533,8 @@ void checkAppendedData(const std::string& path)
             }
             if (position + (3 + blocks) * headerSize + stored > size)
             {
-                corrupted(name, "has its data past the end of the file (" + std::to_string(size) +
+                corrupted(name, "has its data past the end of the " +
+                                    std::string(raw ? "file (" : "array (") + std::to_string(size) +
                                     " bytes)");
             }
             bytes = blocks == 0 ? 0 : (blocks - 1) * blockSize + (lastSize ? lastSize : blockSize);
@@ -466,7 +550,8 @@ void checkAppendedData(const std::string& path)
             bytes = readHeader(name, position);
             if (position + headerSize + bytes > size)
             {
-                corrupted(name, "has its data past the end of the file (" + std::to_string(size) +
+                corrupted(name, "has its data past the end of the " +
+                                    std::string(raw ? "file (" : "array (") + std::to_string(size) +
                                     " bytes)");
             }
         }
@@ -505,7 +590,7 @@ void checkAppendedData(const std::string& path)
     }
     for (const auto& [name, count] : counts)
     {
-        if (count > total)
+        if (allBinary && count > total)
         {
             throw FatalError(path + ": truncated or corrupted: NumberOf" + name + " " +
                              std::to_string(count) + " is more than the file's data can hold");
@@ -516,7 +601,8 @@ void checkAppendedData(const std::string& path)
 } // namespace
 
 void writeParticles(const std::string& path, const ParticleSet& particles, scalar time,
-                    const std::vector<OutputField>& extra, long timeIndex)
+                    const std::vector<OutputField>& extra, long timeIndex,
+                    ParticleFileEncoding encoding)
 {
     const auto n = static_cast<vtkIdType>(particles.size());
     vtkNew<vtkPolyData> poly;
@@ -599,8 +685,15 @@ void writeParticles(const std::string& path, const ParticleSet& particles, scala
                         messages.watch(writer);
                         writer->SetFileName(temporary.c_str());
                         writer->SetInputData(poly);
-                        writer->SetDataModeToAppended();
-                        writer->EncodeAppendedDataOff();
+                        if (encoding == ParticleFileEncoding::inlineBase64)
+                        {
+                            writer->SetDataModeToBinary();
+                        }
+                        else
+                        {
+                            writer->SetDataModeToAppended();
+                            writer->EncodeAppendedDataOff();
+                        }
                         writer->SetCompressorTypeToZLib();
                         if (writer->Write() != 1 || !messages.empty())
                         {
@@ -627,7 +720,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
         throw FatalError("'" + path + "' is not a readable VTK PolyData (.vtp) file");
     }
     checkArrayTypes(path);
-    checkAppendedData(path);
+    checkBinaryData(path);
     reader->SetParserErrorObserver(messages.command());
     reader->SetReaderErrorObserver(messages.command());
     messages.watch(reader->GetExecutive());

@@ -84,12 +84,24 @@ const char* const fileWithoutPatches = R"(<?xml version="1.0"?>
 )";
 } // namespace
 
-TEST(ParticleIO, RoundTripGivesIdenticalArrays)
+class ParticleIOEncoding : public ::testing::TestWithParam<ParticleFileEncoding>
+{
+};
+
+INSTANTIATE_TEST_SUITE_P(
+    ParticleIO, ParticleIOEncoding,
+    ::testing::Values(ParticleFileEncoding::inlineBase64, ParticleFileEncoding::appendedRaw),
+    [](const auto& info)
+    { return info.param == ParticleFileEncoding::inlineBase64 ? "inlineBase64" : "appendedRaw"; });
+
+// Both the files the suite writes (inline base64) and those it wrote before (appended raw)
+// read back exactly.
+TEST_P(ParticleIOEncoding, RoundTripGivesIdenticalArrays)
 {
     const fs::path dir = freshDirectory("roundtrip");
     const ParticleSet written = randomParticles(1000);
     const std::string path = (dir / "particles.vtp").string();
-    writeParticles(path, written, 0.25);
+    writeParticles(path, written, 0.25, {}, 0, GetParam());
     const ParticleSet read = readParticles(path);
     ASSERT_EQ(read.size(), written.size());
     for (const auto& field : ParticleSet::scalarFields())
@@ -106,14 +118,21 @@ TEST(ParticleIO, RoundTripGivesIdenticalArrays)
     fs::remove_all(dir);
 }
 
-TEST(ParticleIO, FileIsCompressedAppendedBinaryWithNamedArrays)
+// The file is XML throughout (no raw bytes after it), so that every XML parser reads it: the
+// VTK of ParaView 5.11-5.12.0 with expat >= 2.6 could not read appended raw data.
+TEST(ParticleIO, FileIsXmlWithCompressedInlineArraysAndNamedArrays)
 {
     const fs::path dir = freshDirectory("format");
     writeParticles((dir / "particles.vtp").string(), randomParticles(10), 0);
     std::ifstream in(dir / "particles.vtp", std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
-    EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+    EXPECT_EQ(text.find("<AppendedData"), std::string::npos);
+    EXPECT_EQ(text.find("format=\"appended\""), std::string::npos);
+    EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+    EXPECT_TRUE(std::all_of(text.begin(), text.end(),
+                            [](char c) { return c == '\n' || (c >= ' ' && c < 127); }))
+        << "a byte that is not printable ASCII";
     for (const char* name :
          {"U", "p", "rho", "mass", "phase", "kind", "id", "wallNormal", "wallDistance"})
     {
@@ -212,15 +231,18 @@ TEST(ParticleIO, MissingOrCorruptFileIsAClearError)
 // VTK's own messages reach stderr. A corrupted block header of the appended data (VTK trusts
 // its block count and would allocate without bound) is refused before VTK reads it. A damaged
 // file that VTK still reads must give back the particles as written.
-TEST(ParticleIO, TruncatedOrCorruptedFileIsOneClearError)
+TEST_P(ParticleIOEncoding, TruncatedOrCorruptedFileIsOneClearError)
 {
     const fs::path dir = freshDirectory("damaged");
     const std::string good = (dir / "good.vtp").string();
     const ParticleSet particles = randomParticles(400);
-    writeParticles(good, particles, 0.5);
+    const bool raw = GetParam() == ParticleFileEncoding::appendedRaw;
+    writeParticles(good, particles, 0.5, {}, 0, GetParam());
     std::ifstream in(good, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    // Where the data starts: the appended data, or the first inline array's text.
+    const std::size_t data = raw ? bytes.find('_', bytes.find("<AppendedData")) + 1
+                                 : bytes.find('>', bytes.find("format=\"binary\"")) + 1;
     ASSERT_GT(data, 100u);
     ASSERT_LT(data + 1000, bytes.size());
 
@@ -242,9 +264,17 @@ TEST(ParticleIO, TruncatedOrCorruptedFileIsOneClearError)
         std::fill_n(content.begin() + static_cast<std::ptrdiff_t>(offset), 8, '\x55');
         damaged.emplace_back("8 bytes at " + std::to_string(offset), content);
     }
-    // The block count of the first array (TimeValue) as large as the header allows.
+    // The block count of the first array (TimeValue) as large as the header allows (in base64,
+    // "/////w" is the four bytes 0xff).
     std::string hugeCount = bytes;
-    std::fill_n(hugeCount.begin() + static_cast<std::ptrdiff_t>(data), 4, '\xff');
+    if (raw)
+    {
+        std::fill_n(hugeCount.begin() + static_cast<std::ptrdiff_t>(data), 4, '\xff');
+    }
+    else
+    {
+        hugeCount.replace(data, 6, "/////w");
+    }
     damaged.emplace_back("block count 2^32-1", hugeCount);
 
     int refused = 0;
