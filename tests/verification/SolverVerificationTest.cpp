@@ -265,10 +265,10 @@ TEST(SolverVerification, LogShowsProgressAndRunSummary)
     ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
     const std::string log = tutorial.log("ispHMudFoam");
     for (const char* expected :
-         {"Time = 0.002 ", "dt = 2.000e-03", "PPE ", " it, res ", "%  ClockTime ", " s  ETA",
-          "Run summary", "particles            = 2500", "steps                = 10",
-          "particle-steps/s = ", "neighbours", "PPE assembly", "PPE solve", "corrector", "output",
-          "Wrote time 0.02"})
+         {"Time = 0.002 ", "dt = 2.000e-03", "PPE ", " it, res ", "%  ExecutionTime ",
+          " s  ClockTime ", " s  ETA", "Run summary", "particles            = 2500",
+          "steps                = 10", "particle-steps/s = ", "neighbours", "PPE assembly",
+          "PPE solve", "corrector", "output", "Wrote time 0.02"})
     {
         EXPECT_NE(log.find(expected), std::string::npos) << "missing '" << expected << "' in\n"
                                                          << log;

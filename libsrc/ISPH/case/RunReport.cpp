@@ -1,6 +1,7 @@
 #include "ISPH/case/RunReport.hpp"
 
 #include <cstdio>
+#include <ctime>
 
 namespace ISPH
 {
@@ -9,6 +10,12 @@ RunReport::RunReport(std::ostream& out, scalar startTime, scalar endTime, scalar
     : out_(out), startTime_(startTime), endTime_(endTime), progressInterval_(progressInterval),
       start_(Clock::now()), lastPrint_(start_)
 {
+}
+
+double RunReport::cpuSeconds()
+{
+    // The process's CPU time, all threads (OpenFOAM's ExecutionTime).
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 double RunReport::wallSeconds() const
@@ -60,9 +67,9 @@ void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidu
     char line[256];
     std::snprintf(line, sizeof line,
                   "Time = %-10.6g dt = %-9.3e step %-7ld PPE %4d it, res %8.2e  surface %6zu  "
-                  "%5.1f%%  ClockTime %.0f s  ETA %.0f s",
+                  "%5.1f%%  ExecutionTime %.0f s  ClockTime %.0f s  ETA %.0f s",
                   time, dt, steps_, ppeIterations, ppeResidual, surfaceParticles, 100 * done,
-                  elapsed, eta);
+                  cpuSeconds(), elapsed, eta);
     out_ << line << std::endl;
 }
 

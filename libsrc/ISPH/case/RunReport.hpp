@@ -57,6 +57,8 @@ public:
 
     long steps() const { return steps_; }
     double wallSeconds() const;
+    /// The CPU time of the process so far (all threads), s.
+    static double cpuSeconds();
     double meanPpeIterations() const { return steps_ ? double(ppeIterations_) / steps_ : 0.0; }
     /// Seconds spent in the stage called `name` (0 if there is none).
     double stageSeconds(const std::string& name) const;
