@@ -498,22 +498,41 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
             }
             if (smooth)
             {
-                // The P_i part as if i stood in line with the wall rows: i moved along the wall
-                // tangent t by its offset from the nearest wall column.
-                const scalar tx = -particles.wallNormalZ[j], tz = particles.wallNormalX[j];
+                // The P_i part of the wall pair, taken back as if i stood in line with the wall
+                // columns (spaced `spacing` along the wall tangent t): its component along the
+                // wall normal n from the pair itself, which holds i off the wall, and its
+                // tangential component from the pair's in-line image (the pair moved along t
+                // to the nearest column), which for a wall row complete in the support cancels
+                // between the columns on either side, whatever i's offset along the wall, and
+                // so does not pin i to the wall particles' columns. An image is taken only
+                // where the pair that gives it is in the support for every offset (the column
+                // within 2h by half a spacing more), so that no image comes or goes with a pair
+                // crossing the support's edge: with every image taken, a fluid row sliding 0.4
+                // dp along the bed lost a column at once, a jump of 1 m/s^2 in the bed row's
+                // horizontal acceleration at dp = h/20 that stopped the bed row of the h/50
+                // standing wave at 0.12 s. At rest in line with the wall columns the images
+                // taken are the pairs themselves.
+                const scalar nx = particles.wallNormalX[j], nz = particles.wallNormalZ[j];
+                const scalar tx = -nz, tz = nx;
+                const scalar across = list.dx[k] * nx + list.dz[k] * nz;
+                const scalar normal = coefficient * pressure[i] * across;
+                gx += normal * nx;
+                gz += normal * nz;
+                // Rounded half up with a margin, so that the particles of a row at exactly
+                // half a spacing go to distinct columns despite rounding errors.
                 const scalar along = list.dx[k] * tx + list.dz[k] * tz;
-                const scalar offset = along - spacing * std::round(along / spacing);
-                const scalar ex = list.dx[k] - offset * tx, ez = list.dz[k] - offset * tz;
-                const scalar d = std::sqrt(ex * ex + ez * ez);
-                if (d < support && d > 0)
+                const scalar column = spacing * std::floor(along / spacing + 0.5 + 1e-9);
+                const scalar farthest = std::abs(column) + 0.5 * spacing;
+                const scalar d = std::sqrt(column * column + across * across);
+                if (column != 0 && farthest * farthest + across * across < support * support)
                 {
                     scalar W, dWdr;
                     list.kernel().evaluate(d, W, dWdr);
-                    const scalar inLine = curvature *
-                                          pairCoefficient(sigmaI, fields.sigma[j], dWdr * scale) *
-                                          pressure[i] / d;
-                    gx += inLine * ex;
-                    gz += inLine * ez;
+                    const scalar tangential =
+                        curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr * scale) *
+                        pressure[i] * column / d;
+                    gx += tangential * tx;
+                    gz += tangential * tz;
                 }
             }
         }

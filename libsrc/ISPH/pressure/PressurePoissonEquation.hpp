@@ -145,11 +145,14 @@ private:
 /// How the pressure gradient treats the surface and the walls: `mirrorParticles` whether the
 /// case has them on (FreeSurface::mirrorParticles); `smoothWallPairs` (isphSchemes
 /// `wallPressureGradient smooth`, the default) takes the P_i part of eq. 7's average for a wall
-/// pair as if i stood in line with the wall rows, spaced `wallSpacing` (dp) apart: the pair
-/// still holds i off the wall (the term depends on the distance from it) but no longer pins
-/// it to the wall particles' positions along the wall, which held the fluid next to a wall
-/// like a spring of stiffness ~ P_i and stopped the bottom row of a standing wave within
-/// 0.1 s (`lattice` keeps eq. 7 as printed). On a lattice at rest both are the same.
+/// pair as if i stood in line with the wall columns, spaced `wallSpacing` (dp) apart: its
+/// normal component from the pair, its tangential one from the pair's in-line image, and only
+/// images whose pair is in the support for every offset of i along the wall. The pair still
+/// holds i off the wall (the term depends on the distance from it) but no longer pins it to
+/// the wall particles' positions along the wall, which held the fluid next to a wall like a
+/// spring of stiffness ~ P_i and stopped the bottom row of a standing wave within 0.1 s
+/// (`lattice` keeps eq. 7 as printed). On a lattice at rest in line with the walls both are
+/// the same.
 ///
 /// `consistent` (isphSchemes `pressureGradient consistent`; beyond the paper): the form above
 /// is split into its difference part, (1/m_i) sum_j A_ij (P_ij_bar - P_i) e_ij, and its lattice

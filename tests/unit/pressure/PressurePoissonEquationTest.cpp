@@ -363,3 +363,55 @@ TEST(PressurePoissonEquation, CurvatureFactorFollowsTheSurfaceOnlyWhenSwitchedOn
         }
     }
 }
+
+// Water at rest on a flat bed feels no force along the bed, wherever its particles stand
+// along the wall rows (translation invariance along a flat wall). A channel periodic in x,
+// the hydrostatic pressure, the consistent gradient with smooth wall pairs (the defaults), the
+// fluid moved along the bed by s dp: the horizontal pressure acceleration of the three rows
+// next to the bed stays below 5e-3 m/s^2 for every s. (With every pair's in-line image, as
+// until session 11, the bed row got -1.04 m/s^2 for 0.4 < s < 0.5 and +1.04 for 0.5 < s < 0.6:
+// an image kept its weight while its pair left the support. Now at most 9e-4.)
+TEST(PressurePoissonEquation, WaterAtRestFeelsNoForceAlongTheBedWhateverItsOffset)
+{
+    const vector g{0, -9.81};
+    const scalar depth = 0.1, dp = 0.01, dt = 1e-4;
+    for (const scalar s : {0.0, 0.2, 0.39, 0.41, 0.45, 0.5, 0.55, 0.59, 0.61, 0.8})
+    {
+        Scene scene("dp 0.01; domain { min (0 -0.05); max (0.4 0.2); periodic (x); }"
+                    "fluid { water { type box; min (0 0); max (0.4 0.1); phase water; } }"
+                    "walls { bed { type plate; start (0 0); end (0.4 0); normal (0 1); } }",
+                    g);
+        ParticleSet& particles = scene.particles;
+        std::vector<scalar> pressure(particles.size(), 0.0);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.kind[i] == ParticleKind::fluid)
+            {
+                particles.x[i] = std::fmod(particles.x[i] + s * dp, 0.4);
+                particles.w[i] = g.z * dt; // u* = u^n + g dt from rest
+                pressure[i] = 1000 * 9.81 * (depth - particles.z[i]);
+            }
+        }
+        Neighbourhood around(scene.domain, particles, water());
+        PressureGradientOptions options;
+        options.smoothWallPairs = true;
+        options.wallSpacing = dp;
+        options.consistent = true;
+        PressureGradientWork work;
+        std::vector<scalar> ax(particles.size(), 0.0), az(particles.size(), 0.0);
+        addPressureAcceleration(around.list, particles, around.fields, options, pressure,
+                                particles.u, particles.w, dt, g, ax, az, &work);
+        scalar largest = 0;
+        std::size_t counted = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.kind[i] == ParticleKind::fluid && particles.z[i] < 3 * dp)
+            {
+                largest = std::max(largest, std::abs(ax[i]));
+                ++counted;
+            }
+        }
+        EXPECT_EQ(counted, 120u);
+        EXPECT_LT(largest, 5e-3) << "fluid moved by " << s << " dp along the bed";
+    }
+}
