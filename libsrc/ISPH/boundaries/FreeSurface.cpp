@@ -13,7 +13,7 @@ FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
     : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0),
       mirrorParticles_(dict.getOrDefault<bool>("mirrorParticles", true)),
       clampNegativePressure_(dict.getOrDefault<bool>("clampNegativePressure", true)),
-      curvatureFactor_(dict.getOrDefault<bool>("curvatureFactor", true))
+      curvatureFactor_(dict.getOrDefault<bool>("curvatureFactor", false))
 {
     if (!(gamma_ > 0 && gamma_ < 1))
     {

@@ -5,7 +5,7 @@
 // Only fluid particles are tested. The freeSurface sub-dictionary of system/isphSolution
 // switches it on:
 //   freeSurface { densityRatio 0.95; mirrorParticles true; clampNegativePressure true;
-//                 curvatureFactor true; }
+//                 curvatureFactor false; }
 
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/fields/ParticleFields.hpp"
@@ -21,9 +21,9 @@ namespace ISPH
 class FreeSurface
 {
 public:
-    /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)), `mirrorParticles`,
-    /// `clampNegativePressure` and `curvatureFactor` (all default true) from the freeSurface
-    /// sub-dictionary of system/isphSolution.
+    /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)), `mirrorParticles` and
+    /// `clampNegativePressure` (default true) and `curvatureFactor` (default false; the paper's
+    /// eq. 18 has it) from the freeSurface sub-dictionary of system/isphSolution.
     FreeSurface(const Dictionary& dict, scalar sigma0);
 
     /// Flags the particles (fields.freeSurface) and gives the flagged ones their outward
@@ -37,10 +37,12 @@ public:
     /// the inter-particle averages see a complete support; and gives the surface particles
     /// eq. 18's curvature factor c_s = sum W_std / sum W = sigma0 / sigma_s (with the mirrors),
     /// 1 on a flat surface, clamped to [0.5, 2]. Without mirror particles only the
-    /// curvature factor is set (from sigma alone). With `curvatureFactor false` it is 1: the
-    /// factor follows the particles' disorder as much as the surface's curvature, and on the
-    /// periodicWave tutorial over 8 s (a/h = 0.1) the surface noise it feeds grew to 0.13 m/s,
-    /// where without it the noise stays at 0.03 m/s (README.md, "Standing wave").
+    /// curvature factor is set (from sigma alone). With `curvatureFactor false` (the default)
+    /// it is 1: the factor follows the particles' disorder as much as the surface's curvature;
+    /// on the periodicWave tutorial over 8 s (a/h = 0.1) the surface noise it feeds grew to
+    /// 0.13 m/s, where without it the noise stays at 0.03 m/s, and on the h/50 standing wave
+    /// the surface noise grew from 5 s with it and stayed at 3e-3 m/s over 8 s without it
+    /// (README.md, "Standing wave").
     void completeSupport(const NeighbourList& list, ParticleSet& particles, ParticleFields& fields);
 
     scalar densityRatio() const { return gamma_; }
