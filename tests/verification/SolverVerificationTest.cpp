@@ -366,9 +366,10 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSo
 // The first sloshing mode of the standing-wave tutorial (L = 2 m, h = 0.5 m, a = 0.01 m,
 // dp = h/25, the tutorial's isphSolution) over 4 periods (8 s): the period of the mode's
 // amplitude within 2% of linear theory (T = 1.9765 s) and the amplitude kept per period >= 95%.
-// DISABLED: it passes by a margin too thin to hold on every machine: with the consistent
-// pressure gradient and no shifting (the tutorial now) -1.36% and 0.9506 per period, noise
-// floor 3.3% (178 s, 1 thread); with the tutorial's earlier shifting -0.36%, 0.880 and 84%.
+// DISABLED: it fails. With today's defaults (session 11: the wall-pair fix, no curvature
+// factor) -1.81% and 0.930 per period, noise floor 0.85% (1 thread); before the fix it passed
+// by a margin too thin to hold on every machine (-1.36%, 0.9506, floor 3.3%); with the
+// tutorial's earlier shifting -0.36%, 0.880 and 84%.
 // Before, with eq. 7 as printed, it failed: Measured with the tutorial's writeInterval 0.02 (mode
 // fit over 0-8 s, 1 thread, 176 s): period 1.7929 s (-9.3%), kept per period 0.87, kinetic-energy
 // noise floor 10% of its peak; over 0-4 s: -9.6%, 0.91. The surface layer goes unstable after
