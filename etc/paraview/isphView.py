@@ -27,22 +27,15 @@ def _dp(case):
     return float(match.group(1))
 
 
-def show(field, component=None, title=None, case=None, fluidOnly=False, colourMap="Viridis (matplotlib)"):
-    """field: a point array of particles.vtp (p, U, rho, phase, kind, freeSurface, ...);
-    component: 'Magnitude', 'X', 'Z' or None for a scalar; fluidOnly hides walls and dummies
-    (kind 0 is fluid)."""
-    case = os.path.abspath(case or os.getcwd())
+def show(field, component=None, title=None):
+    """The case in the working directory. field: a point array of particles.vtp (p, U, rho,
+    phase, kind, freeSurface, ...); component: 'Magnitude', 'X', 'Z' or None for a scalar."""
+    case = os.getcwd()
     pvd = os.path.join(case, "particles.pvd")
     if not os.path.isfile(pvd):
         sys.exit(f"{pvd} not found: run the case (./Allrun) first")
     dp = _dp(case)
     reader = simple.PVDReader(registrationName="particles", FileName=pvd)
-    source = reader
-    if fluidOnly:
-        source = simple.Threshold(registrationName="fluid", Input=reader)
-        source.Scalars = ["POINTS", "kind"]
-        source.LowerThreshold = 0
-        source.UpperThreshold = 0
     view = simple.GetActiveViewOrCreate("RenderView")
     view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
@@ -61,14 +54,14 @@ def show(field, component=None, title=None, case=None, fluidOnly=False, colourMa
     if field not in reader.PointData.keys():
         sys.exit(f"{pvd}: no point array '{field}' at time {time:g} (it has: "
                  f"{', '.join(reader.PointData.keys()) or 'none: is the file readable?'})")
-    display = simple.Show(source, view)
+    display = simple.Show(reader, view)
     display.SetRepresentationType("Point Gaussian")
     display.GaussianRadius = 0.5 * dp
     display.ShaderPreset = "Plain circle"
     simple.ColorBy(display, ("POINTS", field, component) if component else ("POINTS", field))
     display.RescaleTransferFunctionToDataRange(True, False)
     lut = simple.GetColorTransferFunction(field)
-    lut.ApplyPreset(colourMap, True)
+    lut.ApplyPreset("Viridis (matplotlib)", True)
     bar = simple.GetScalarBar(lut, view)
     bar.Title = title or field
     bar.ComponentTitle = component or ""
@@ -80,7 +73,7 @@ def show(field, component=None, title=None, case=None, fluidOnly=False, colourMa
     display.SetScalarBarVisibility(view, True)
     # The image 1600 pixels wide and as high as the particles' extent needs (320-900 pixels);
     # the particles fill it, but for the lower fifth, which the colour bar takes.
-    xmin, xmax, _, _, zmin, zmax = source.GetDataInformation().GetBounds()
+    xmin, xmax, _, _, zmin, zmax = reader.GetDataInformation().GetBounds()
     width = 1600
     height = int(min(900, max(320, 1.25 * width * (zmax - zmin) / max(xmax - xmin, 1e-12))))
     view.ViewSize = [width, height]
