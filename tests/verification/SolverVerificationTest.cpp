@@ -289,17 +289,17 @@ struct StandingWaveRun
 
 /// A standing-wave tutorial run to `endTime` at geo.dp (time folders every 0.04 s) and the
 /// damped cosine fitted to its mode's amplitude.
-/// `wallPressure`: the isphSchemes keyword's value, empty for the tutorial's (the default).
-StandingWaveRun runStandingWave(scalar endTime,
-                                const std::string& name = "verification/standingWave",
-                                ISPH::testing::StandingWaveGeometry geo = {}, // L 2, h 0.5, dp 0.02
-                                const std::string& wallPressure = "")
+/// `schemes`: isphSchemes keywords and values added to the tutorial's (none: the defaults).
+StandingWaveRun
+runStandingWave(scalar endTime, const std::string& name = "verification/standingWave",
+                ISPH::testing::StandingWaveGeometry geo = {}, // L 2, h 0.5, dp 0.02
+                const std::vector<std::pair<std::string, std::string>>& schemes = {})
 {
     TutorialCase tutorial(name);
     tutorial.set("system/blockParticlesDict", "dp", formatScalar(geo.dp));
-    if (!wallPressure.empty())
+    for (const auto& [keyword, value] : schemes)
     {
-        tutorial.add("system/isphSchemes", "wallPressure", wallPressure);
+        tutorial.add("system/isphSchemes", keyword, value);
     }
     tutorial.set("system/controlDict", "endTime", std::to_string(endTime));
     tutorial.set("system/controlDict", "writeInterval", "0.04");
@@ -338,11 +338,11 @@ TEST(SolverVerification, StandingWavePeriodWithTheConsistentGradient)
 
 // The periodicWave tutorial (the sinusoidalWave flume's wave, k = 2 pi rad/m on h = 0.2 m,
 // a = 0.02 m, periodic in x) over 3 s at dp = h/10 and h/20: at h/10 the period within 2% of
-// linear theory (T = 0.8680 s; measured -0.62%) and the kinetic-energy noise floor under 8% of
-// its peak (measured 6.2% from these folders every 0.04 s); the amplitude lost per period
-// falls with dp, at h/20 below 0.8 of h/10's (measured 0.123 and 0.083: 0.68). With the wall
+// linear theory (T = 0.8680 s; measured -0.78%) and the kinetic-energy noise floor under 8% of
+// its peak (measured 6.3% from these folders every 0.04 s); the amplitude lost per period
+// falls with dp, at h/20 below 0.8 of h/10's (measured 0.121 and 0.038: 0.31). With the wall
 // pressure solved for (isphSchemes `wallPressure solved`) the bed row no longer lags the wave:
-// at h/10 the mode keeps at least 0.94 per period (measured 0.956). The physical damping (the
+// at h/10 the mode keeps at least 0.94 per period (measured 0.973). The physical damping (the
 // laminar bed layer) would be 0.002 per period.
 TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSolvedWalls)
 {
@@ -354,13 +354,37 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSo
     EXPECT_NEAR(coarse.fit.period(), coarse.theoryPeriod, 0.02 * coarse.theoryPeriod);
     EXPECT_LT(coarse.noiseFloor, 0.08);
     const StandingWaveRun solvedWalls =
-        runStandingWave(3, "verification/periodicWave", geo, "solved");
+        runStandingWave(3, "verification/periodicWave", geo, {{"wallPressure", "solved"}});
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_GE(solvedWalls.fit.keptPerPeriod(), 0.94);
     geo.dp = 0.01;
     const StandingWaveRun fine = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_LT(1 - fine.fit.keptPerPeriod(), 0.8 * (1 - coarse.fit.keptPerPeriod()));
+}
+
+// Where the projection sees the particles (isphSchemes `intermediatePositions`). With the
+// paper's r* = r^n + dt u* (endOfStep) the restoring pressure of a wave is taken a step ahead
+// of the velocity it corrects, and each step multiplies a mode's amplitude by
+// sqrt(1 - (w dt)^2 / 2): the loss per period is pi w dt / 2, 1.14% for the periodicWave
+// tutorial (w = 7.24 rad/s, dt = 1e-3 s). At r^n + dt u* / 2 (midStep, the default) the step
+// keeps the amplitude. Over 3 s at dp = h/10 the mode must keep more per period with midStep,
+// by between half and twice that prediction (measured: 0.880 against 0.865, 1.5%).
+TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
+{
+    ISPH::testing::StandingWaveGeometry geo;
+    geo.h = 0.2;
+    geo.halfWavelength = 0.5;
+    const StandingWaveRun midStep = runStandingWave(3, "verification/periodicWave", geo);
+    ASSERT_FALSE(HasFatalFailure());
+    const StandingWaveRun endOfStep = runStandingWave(3, "verification/periodicWave", geo,
+                                                      {{"intermediatePositions", "endOfStep"}});
+    ASSERT_FALSE(HasFatalFailure());
+    const scalar omega = 2 * M_PI / midStep.theoryPeriod;
+    const scalar predicted = M_PI * omega * 1e-3 / 2;
+    const scalar gain = midStep.fit.keptPerPeriod() - endOfStep.fit.keptPerPeriod();
+    EXPECT_GT(gain, 0.5 * predicted) << "predicted " << predicted;
+    EXPECT_LT(gain, 2 * predicted) << "predicted " << predicted;
 }
 
 // The first sloshing mode of the standing-wave tutorial (L = 2 m, h = 0.5 m, a = 0.01 m,

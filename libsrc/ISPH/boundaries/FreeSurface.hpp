@@ -5,7 +5,8 @@
 // Only fluid particles are tested. The freeSurface sub-dictionary of system/isphSolution
 // switches it on:
 //   freeSurface { densityRatio 0.95; mirrorParticles true; clampNegativePressure true;
-//                 curvatureFactor false; }
+//                 curvatureFactor false; velocityFilter quadratic; velocityFilterTime 0.02; }
+// (the last two: FreeSurfaceVelocityFilter.hpp).
 
 #include "ISPH/dictionary/Dictionary.hpp"
 #include "ISPH/fields/ParticleFields.hpp"

@@ -492,6 +492,19 @@ void checkBinaryData(const std::string& path)
             section = closing ? "" : tag;
             continue;
         }
+        if (closing)
+        {
+            continue;
+        }
+        // VTK 9.1 reads a points array of other than 3 components into a float array and
+        // leaks it (found by fuzzParticleFile).
+        if (section == "Points" &&
+            (!std::regex_search(attributes, match, componentsAttribute) || match[1] != "3"))
+        {
+            throw FatalError(path + ":" +
+                             std::to_string(1 + std::count(xml.begin(), xml.begin() + at, '\n')) +
+                             ": the Points array needs NumberOfComponents=\"3\"");
+        }
         std::uint64_t position = 0;
         if (raw && std::regex_search(attributes, match, offsetAttribute))
         {

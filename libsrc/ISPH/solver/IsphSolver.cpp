@@ -195,6 +195,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     if (solution_.isDict("freeSurface"))
     {
         freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0());
+        surfaceFilter_.emplace(solution_.subDict("freeSurface"), domain_.dp, mag(g_));
     }
     pressureGradient_.mirrorParticles = freeSurface_ && freeSurface_->mirrorParticles();
     pressureGradient_.smoothWallPairs =
@@ -205,6 +206,18 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     pressureGradient_.consistent =
         schemes_.getWordOrDefault("pressureGradient", {"symmetric", "consistent"}, "consistent") ==
         "consistent";
+    // Where the projection sees the particles. The paper's r* = r^n + dt u* (endOfStep) puts
+    // the free surface, and with it the restoring pressure of a wave, a whole step ahead of
+    // the velocity it corrects: for a mode of frequency w the step then multiplies its
+    // amplitude by sqrt(1 - (w dt)^2 / 2), a loss of pi w dt / 2 per period (0.5% for the
+    // standing wave at dt = 1e-3 s). At r^n + dt u* / 2 (midStep) the pressure is taken at the
+    // middle of the step that the trapezoidal position update of eq. 12 spans, and the step
+    // keeps the amplitude (its matrix has determinant 1: the implicit midpoint rule).
+    intermediateStepFraction_ =
+        schemes_.getWordOrDefault("intermediatePositions", {"endOfStep", "midStep"}, "midStep") ==
+                "midStep"
+            ? 0.5
+            : 1.0;
     // Two phases: the interface between them half-way between two particles (Hu & Adams) or
     // where the colour function puts it (section 3.2). One phase computes no colour.
     const bool modifiedInterface =
@@ -340,8 +353,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
          << ", h = " << discretisation_.kernel().h() << " m\n"
          << "Pressure solver: " << ppe_->solver().method()
          << ", incompressibility correctors: " << nCorrectors_ << "\n"
-         << "Free surface " << (freeSurface_ ? "on" : "off") << ", viscosity "
-         << (viscous_ ? "on" : "off")
+         << "Free surface " << (freeSurface_ ? "on (" + surfaceFilter_->summary() + ")" : "off")
+         << ", viscosity " << (viscous_ ? "on" : "off")
          << (viscous_ ? (viscousStep_ ? " (implicit, " + viscousStep_->solver().method() + ")"
                                       : std::string(" (explicit)"))
                       : std::string())
@@ -415,7 +428,8 @@ void IsphSolver::correctVelocity(const std::vector<scalar>& pressure, vector g, 
 void IsphSolver::predictor(StepContext& step)
 {
     // u* = u^n + dt (g + (1/rho) div tau + the models' accelerations) (eq. 2 without
-    // pressure), r* = r^n + dt u*. With implicit viscosity the viscous term is taken at u*
+    // pressure), r* = r^n + dt u* (eq. 5; r^n + dt u* / 2 with `intermediatePositions
+    // midStep`). With implicit viscosity the viscous term is taken at u*
     // (backward Euler, viscous/ImplicitViscosity.hpp), timed as its own stage.
     const scalar dt = step.dt;
     const auto n = static_cast<long>(particles_.size());
@@ -492,9 +506,10 @@ void IsphSolver::predictor(StepContext& step)
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {
-        // Boundary particles move rigidly with their prescribed velocity.
-        particles_.x[i] += dt * particles_.u[i];
-        particles_.z[i] += dt * particles_.w[i];
+        // Boundary particles move rigidly with their prescribed velocity (the rest of the
+        // step in updatePositions).
+        particles_.x[i] += intermediateStepFraction_ * dt * particles_.u[i];
+        particles_.z[i] += intermediateStepFraction_ * dt * particles_.w[i];
     }
     wrapPeriodic(domain_, particles_);
 }
@@ -590,7 +605,8 @@ void IsphSolver::incompressibilityCorrection(scalar dt)
 
 void IsphSolver::updatePositions(scalar dt)
 {
-    // Eq. 12: r^{n+1} = r^n + dt (U^n + U^{n+1}) / 2 for the fluid.
+    // Eq. 12: r^{n+1} = r^n + dt (U^n + U^{n+1}) / 2 for the fluid; the boundary particles
+    // end the step at r^n + dt u_b.
     const auto n = static_cast<long>(particles_.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
@@ -599,6 +615,11 @@ void IsphSolver::updatePositions(scalar dt)
         {
             particles_.x[i] = scratch_.xOld[i] + 0.5 * dt * (scratch_.uOld[i] + particles_.u[i]);
             particles_.z[i] = scratch_.zOld[i] + 0.5 * dt * (scratch_.wOld[i] + particles_.w[i]);
+        }
+        else
+        {
+            particles_.x[i] = scratch_.xOld[i] + dt * particles_.u[i];
+            particles_.z[i] = scratch_.zOld[i] + dt * particles_.w[i];
         }
     }
     wrapPeriodic(domain_, particles_);
@@ -652,6 +673,11 @@ void IsphSolver::step(scalar dt)
     projection(dt);
     killPoint("midStep"); // the kill tests: the step's state lost
     incompressibilityCorrection(dt);
+    if (surfaceFilter_)
+    {
+        auto timer = report_.time(stages_.freeSurface);
+        surfaceFilter_->apply(*neighbours_, particles_, fields_, dt);
+    }
     models_->correctVelocity(context);
     {
         auto timer = report_.time(stages_.corrector);

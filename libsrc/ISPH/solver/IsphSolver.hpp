@@ -7,6 +7,7 @@
 // controlDict (functionObjects/FunctionObject.hpp).
 
 #include "ISPH/boundaries/FreeSurface.hpp"
+#include "ISPH/boundaries/FreeSurfaceVelocityFilter.hpp"
 #include "ISPH/case/Case.hpp"
 #include "ISPH/case/Domain.hpp"
 #include "ISPH/case/RunReport.hpp"
@@ -100,9 +101,13 @@ private:
     std::unique_ptr<NeighbourList> neighbours_;
     std::unique_ptr<PressurePoissonEquation> ppe_;
     std::optional<FreeSurface> freeSurface_;
+    std::optional<FreeSurfaceVelocityFilter> surfaceFilter_; // with a free surface only
     PressureGradientOptions pressureGradient_;
     PressureGradientWork pressureGradientWork_;
     bool implicitViscosity_; // isphSchemes `viscosity implicit`
+    // isphSchemes `intermediatePositions`: the predictor moves the particles to
+    // r* = r^n + intermediateStepFraction_ dt u* (1: endOfStep, the paper; 0.5: midStep).
+    scalar intermediateStepFraction_ = 1;
     TimeStepControl timeStep_;
     RunReport report_;
     Stages stages_;

@@ -329,8 +329,8 @@ std::string PistonWaveMaker::depthWarning() const
 
 void PistonWaveMaker::moveBoundaries(StepContext& step)
 {
-    // The mean paddle velocity over the step: the predictor's r* = r^n + dt u puts the paddle
-    // at X(t + dt) (to rounding), and the Neumann condition of the PPE takes u as the wall's.
+    // The mean paddle velocity over the step: the step ends with the paddle at r^n + dt u =
+    // X(t + dt) (to rounding), and the Neumann condition of the PPE takes u as the wall's.
     const scalar velocity = (displacement(step.time + step.dt) - displacement(step.time)) / step.dt;
     ParticleSet& particles = step.particles;
     const auto n = static_cast<long>(particles.size());

@@ -303,6 +303,46 @@ TEST_P(ParticleIOEncoding, TruncatedOrCorruptedFileIsOneClearError)
     fs::remove_all(dir);
 }
 
+// A points array without NumberOfComponents="3" (found by fuzzParticleFile: VTK 9.1 reads it
+// into a float array of one component and leaks it) is refused before VTK reads the file,
+// naming the file and the line, in either encoding.
+TEST_P(ParticleIOEncoding, PointsWithoutThreeComponentsAreRefusedNamingTheLine)
+{
+    const fs::path dir = freshDirectory("pointComponents");
+    const std::string path = (dir / "particles.vtp").string();
+    writeParticles(path, randomParticles(20), 0.5, {}, 0, GetParam());
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::size_t points = bytes.find("<Points>");
+    ASSERT_NE(points, std::string::npos);
+    const std::size_t components = bytes.find("NumberOfComponents=\"3\"", points);
+    ASSERT_NE(components, std::string::npos);
+    const std::string line = std::to_string(
+        1 +
+        std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(components), '\n'));
+    for (const std::string replacement : {"NumberOfComponents=\"1\"", "ubmeNrOfComponents=\"3\""})
+    {
+        std::string damaged = bytes;
+        damaged.replace(components, replacement.size(), replacement);
+        std::ofstream(path, std::ios::binary | std::ios::trunc) << damaged;
+        ::testing::internal::CaptureStderr();
+        try
+        {
+            readParticles(path);
+            ADD_FAILURE() << replacement << " accepted";
+        }
+        catch (const FatalError& error)
+        {
+            EXPECT_NE(std::string(error.what()).find(path + ":" + line + ": the Points array"),
+                      std::string::npos)
+                << error.what();
+        }
+        EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << replacement;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
 {
     const fs::path dir = freshDirectory("atomic");
