@@ -321,6 +321,15 @@ runStandingWave(scalar endTime, const std::string& name = "verification/standing
                 run.fit.amplitude, 100 * run.noiseFloor);
     return run;
 }
+
+/// The periodicWave tutorial's wave: h = 0.2 m, half wavelength 0.5 m (k = 2 pi rad/m), dp = h/10.
+ISPH::testing::StandingWaveGeometry periodicWaveGeometry()
+{
+    ISPH::testing::StandingWaveGeometry geo;
+    geo.h = 0.2;
+    geo.halfWavelength = 0.5;
+    return geo;
+}
 } // namespace
 
 // The standing-wave tutorial's first mode over 2 periods (0-4 s, dp = h/25, the tutorial's
@@ -346,9 +355,7 @@ TEST(SolverVerification, StandingWavePeriodWithTheConsistentGradient)
 // laminar bed layer) would be 0.002 per period.
 TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSolvedWalls)
 {
-    ISPH::testing::StandingWaveGeometry geo;
-    geo.h = 0.2;
-    geo.halfWavelength = 0.5;
+    ISPH::testing::StandingWaveGeometry geo = periodicWaveGeometry();
     const StandingWaveRun coarse = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NEAR(coarse.fit.period(), coarse.theoryPeriod, 0.02 * coarse.theoryPeriod);
@@ -372,9 +379,7 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSo
 // by between half and twice that prediction (measured: 0.880 against 0.865, 1.5%).
 TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
 {
-    ISPH::testing::StandingWaveGeometry geo;
-    geo.h = 0.2;
-    geo.halfWavelength = 0.5;
+    const ISPH::testing::StandingWaveGeometry geo = periodicWaveGeometry();
     const StandingWaveRun midStep = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
     const StandingWaveRun endOfStep = runStandingWave(3, "verification/periodicWave", geo,
