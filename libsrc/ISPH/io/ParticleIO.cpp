@@ -423,6 +423,18 @@ void checkBinaryData(const std::string& path)
 
     const auto corrupted = [&](const std::string& array, const std::string& what)
     { throw FatalError(path + ": truncated or corrupted: array '" + array + "' " + what); };
+    // A count, offset or number of components of the XML (digits only, by the regexes); one
+    // beyond 64 bits is refused (std::stoull would throw out_of_range; found by
+    // fuzzParticleFile).
+    const auto number = [&](const std::string& digits, const std::string& what)
+    {
+        if (digits.size() > 19)
+        {
+            throw FatalError(path + ": " + what + " " + digits.substr(0, 24) +
+                             (digits.size() > 24 ? "..." : "") + " is out of range");
+        }
+        return static_cast<std::uint64_t>(std::stoull(digits));
+    };
     // An array's data: the file from `start` (raw appended) or its decoded inline text.
     std::string inlineBytes;
     std::uint64_t size = fileSize;
@@ -483,7 +495,7 @@ void checkBinaryData(const std::string& path)
                      std::sregex_iterator(attributes.begin(), attributes.end(), countAttribute);
                  count != std::sregex_iterator(); ++count)
             {
-                counts[(*count)[1]] = std::stoull((*count)[2]);
+                counts[(*count)[1]] = number((*count)[2], "NumberOf" + (*count)[1].str());
             }
             continue;
         }
@@ -508,7 +520,7 @@ void checkBinaryData(const std::string& path)
         std::uint64_t position = 0;
         if (raw && std::regex_search(attributes, match, offsetAttribute))
         {
-            position = start + std::stoull(match[1]);
+            position = start + number(match[1], "the offset of an array");
         }
         else if (std::regex_search(attributes, match, binaryAttribute))
         {
@@ -575,8 +587,9 @@ void checkBinaryData(const std::string& path)
             {"Float64", 8}, {"Float32", 4}, {"Int64", 8},  {"UInt64", 8}, {"Int32", 4},
             {"UInt32", 4},  {"Int16", 2},   {"UInt16", 2}, {"Int8", 1},   {"UInt8", 1}};
         const auto width = widths.find(type);
-        const std::uint64_t components =
-            std::regex_search(attributes, match, componentsAttribute) ? std::stoull(match[1]) : 1;
+        const std::uint64_t components = std::regex_search(attributes, match, componentsAttribute)
+                                             ? number(match[1], "NumberOfComponents")
+                                             : 1;
         std::string count;
         if (section == "PointData" || section == "Points")
         {
