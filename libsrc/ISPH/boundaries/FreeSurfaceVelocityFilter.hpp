@@ -7,9 +7,9 @@
 // turns gravity into a tangential force. That spring is not conservative. In a tank at rest
 // (dp = 0.01 m) it grows oscillations of the surface row with wavelengths of 4 to 6 dp, mostly
 // along the surface, at about 0.35 1/s in velocity, from 8 s on. Its growth rises as the
-// time step falls (0.43 1/s at dt = 5e-4 s), so it is the spatial operator's, and neither
-// more incompressibility sweeps (0.41 1/s with 6) nor the curvature factor remove it; on the
-// waves it is the surface noise that grows after a few periods.
+// time step falls (0.43 1/s at dt = 5e-4 s), so it is the spatial operator's, and more
+// incompressibility sweeps do not remove it (0.41 1/s with 6). (The surface noise that grows
+// on the h/50 standing wave after 10 s is another: the filter does not remove it.)
 //
 // The filter relaxes each free-surface particle towards the value at r_i of the
 // kernel-weighted least-squares fit of its fluid neighbours' velocities (itself included):
@@ -17,9 +17,11 @@
 // where the fit is a + b.r (`velocityFilter linear`) or a + b.r + r.C.r/2 (`quadratic`, the
 // default). The quadratic fit is exact for any velocity field that is quadratic over the
 // support, so a wave keeps its velocity to O((k dp)^3), while oscillations at the particle
-// scale, which no quadratic follows, decay at about 1/tau. Measured (README.md): the tank
+// scale, which no quadratic follows, decay at a rate of order 1/tau (on the lattice the fit
+// keeps about half of a particle's own deviation: 0.46/tau for alternating noise). Measured (README.md): the tank
 // at rest decays instead of growing; the periodicWave tutorial (k dp = 0.126) loses 0.36%
-// more of its amplitude per period with tau = 0.02 s (the linear fit at that tau: 2.7%).
+// more of its amplitude per period with tau = 0.02 s (a linear fit: 1.65% at tau = 0.05 s,
+// 2.7% at 0.01 s).
 // A particle whose fluid neighbours do not determine the fit (a splash) is left as it is.
 
 #include "ISPH/dictionary/Dictionary.hpp"
