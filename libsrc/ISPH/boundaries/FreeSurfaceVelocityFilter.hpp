@@ -18,10 +18,10 @@
 // default). The quadratic fit is exact for any velocity field that is quadratic over the
 // support, so a wave keeps its velocity to O((k dp)^3), while oscillations at the particle
 // scale, which no quadratic follows, decay at a rate of order 1/tau (on the lattice the fit
-// keeps about half of a particle's own deviation: 0.46/tau for alternating noise). Measured (README.md): the tank
-// at rest decays instead of growing; the periodicWave tutorial (k dp = 0.126) loses 0.36%
-// more of its amplitude per period with tau = 0.02 s (a linear fit: 1.65% at tau = 0.05 s,
-// 2.7% at 0.01 s).
+// keeps about half of a particle's own deviation: 0.46/tau for alternating noise).
+// Measured (README.md): the tank at rest decays instead of growing; the periodicWave tutorial
+// (k dp = 0.126) loses 0.36% more of its amplitude per period with tau = 0.02 s (a linear
+// fit: 1.65% at tau = 0.05 s, 2.7% at 0.01 s).
 // A particle whose fluid neighbours do not determine the fit (a splash) is left as it is.
 
 #include "ISPH/dictionary/Dictionary.hpp"
