@@ -16,6 +16,11 @@ FreeSurfaceVelocityFilter::FreeSurfaceVelocityFilter(const Dictionary& dict, sca
     const word fit =
         dict.getWordOrDefault("velocityFilter", {"none", "linear", "quadratic"}, "quadratic");
     fit_ = fit == "none" ? Fit::none : fit == "linear" ? Fit::linear : Fit::quadratic;
+    if (fit_ == Fit::none)
+    {
+        relaxationTime_ = 0; // unused
+        return;
+    }
     if (!dict.found("velocityFilterTime") && !(gravity > 0))
     {
         dict.error("velocityFilter", "the default velocityFilterTime is 0.6 sqrt(dp/|g|), and "

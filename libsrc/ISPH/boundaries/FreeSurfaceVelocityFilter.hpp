@@ -47,7 +47,8 @@ public:
 
     /// Reads `velocityFilter` (none | linear | quadratic, default quadratic) and
     /// `velocityFilterTime` (tau > 0 in s, default 0.6 sqrt(dp / |g|): 0.019 s at dp = 0.01 m)
-    /// from the freeSurface sub-dictionary of system/isphSolution.
+    /// from the freeSurface sub-dictionary of system/isphSolution (`velocityFilterTime` is not
+    /// read with `velocityFilter none`).
     FreeSurfaceVelocityFilter(const Dictionary& dict, scalar dp, scalar gravity);
 
     Fit fit() const { return fit_; }

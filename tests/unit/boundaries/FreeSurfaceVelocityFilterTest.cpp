@@ -179,6 +179,7 @@ TEST(FreeSurfaceVelocityFilter, DefaultsAndErrors)
     EXPECT_NE(message("velocityFilter cubic;", 9.81).find("velocityFilter"), std::string::npos);
     EXPECT_NE(message("densityRatio 0.95;", 0).find("constant/g is zero"), std::string::npos);
     EXPECT_EQ(message("velocityFilterTime 0.01;", 0), "no error");
+    EXPECT_EQ(message("velocityFilter none;", 0), "no error");
 }
 
 } // namespace
