@@ -46,44 +46,50 @@ std::string FreeSurfaceVelocityFilter::summary() const
     return line.str();
 }
 
-void FreeSurfaceVelocityFilter::apply(const NeighbourList& list, ParticleSet& particles,
-                                      const ParticleFields& fields, scalar dt)
+namespace
 {
-    if (fit_ == Fit::none)
-    {
-        return;
-    }
-    const auto n = static_cast<long>(particles.size());
-    fitU_.resize(particles.size());
-    fitW_.resize(particles.size());
-    const int size = fit_ == Fit::quadratic ? 6 : 3;
+/// u_fit(r_i) of every free-surface particle (fitU, fitW), its own velocity elsewhere and where
+/// the fit is undetermined: the kernel-weighted least squares for u(r_i + r) in the basis
+/// (1, x, z) (Size 3) or (1, x, z, x^2/2, x z, z^2/2) (Size 6), r in units of the support
+/// radius (conditioning). Fixed-size matrices: nothing is allocated per particle.
+template <int Size>
+void fitVelocities(const NeighbourList& list, const ParticleSet& particles,
+                   const ParticleFields& fields, std::vector<scalar>& fitU,
+                   std::vector<scalar>& fitW)
+{
+    using Basis = Eigen::Matrix<double, Size, 1>;
+    using Normal = Eigen::Matrix<double, Size, Size>;
+    using Values = Eigen::Matrix<double, Size, 2>; // (u, w)
     scalar W0, dW0;
     list.kernel().evaluate(0.0, W0, dW0);
-    using Vector6 = Eigen::Matrix<double, 6, 1>;
-    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    const scalar scale = 1 / list.kernel().supportRadius();
+    const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(dynamic, 64)
     for (long i = 0; i < n; ++i)
     {
-        fitU_[i] = particles.u[i];
-        fitW_[i] = particles.w[i];
+        fitU[i] = particles.u[i];
+        fitW[i] = particles.w[i];
         if (particles.kind[i] != ParticleKind::fluid || !fields.freeSurface[i])
         {
             continue;
         }
-        // The normal equations of the weighted least squares for u(r_i + r) in the basis
-        // (1, x, z[, x^2/2, x z, z^2/2]), r in units of the support radius (conditioning).
-        const scalar scale = 1 / list.kernel().supportRadius();
-        Matrix6 normal = Matrix6::Zero();
-        Vector6 rhsU = Vector6::Zero();
-        Vector6 rhsW = Vector6::Zero();
+        Normal normal = Normal::Zero();
+        Values rhs = Values::Zero();
         auto add = [&](scalar weight, scalar rx, scalar rz, scalar u, scalar w)
         {
-            Vector6 basis;
-            basis << 1.0, rx, rz, 0.5 * rx * rx, rx * rz, 0.5 * rz * rz;
-            normal.topLeftCorner(size, size).noalias() +=
-                weight * basis.head(size) * basis.head(size).transpose();
-            rhsU.head(size) += weight * u * basis.head(size);
-            rhsW.head(size) += weight * w * basis.head(size);
+            Basis basis;
+            basis(0) = 1;
+            basis(1) = rx;
+            basis(2) = rz;
+            if constexpr (Size == 6)
+            {
+                basis(3) = 0.5 * rx * rx;
+                basis(4) = rx * rz;
+                basis(5) = 0.5 * rz * rz;
+            }
+            normal.noalias() += weight * basis * basis.transpose();
+            rhs.col(0) += weight * u * basis;
+            rhs.col(1) += weight * w * basis;
         };
         add(W0, 0, 0, particles.u[i], particles.w[i]);
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
@@ -95,15 +101,37 @@ void FreeSurfaceVelocityFilter::apply(const NeighbourList& list, ParticleSet& pa
                     particles.w[j]);
             }
         }
-        const Eigen::FullPivLU<Eigen::MatrixXd> lu(normal.topLeftCorner(size, size));
-        if (lu.rank() < size)
+        const Eigen::FullPivLU<Normal> lu(normal);
+        if (lu.rank() < Size)
         {
             continue; // too few neighbours to fit: left as it is
         }
-        fitU_[i] = lu.solve(rhsU.head(size))(0);
-        fitW_[i] = lu.solve(rhsW.head(size))(0);
+        const Values fit = lu.solve(rhs);
+        fitU[i] = fit(0, 0);
+        fitW[i] = fit(0, 1);
+    }
+}
+} // namespace
+
+void FreeSurfaceVelocityFilter::apply(const NeighbourList& list, ParticleSet& particles,
+                                      const ParticleFields& fields, scalar dt)
+{
+    if (fit_ == Fit::none)
+    {
+        return;
+    }
+    fitU_.resize(particles.size());
+    fitW_.resize(particles.size());
+    if (fit_ == Fit::quadratic)
+    {
+        fitVelocities<6>(list, particles, fields, fitU_, fitW_);
+    }
+    else
+    {
+        fitVelocities<3>(list, particles, fields, fitU_, fitW_);
     }
     const scalar fraction = std::min(scalar(1), dt / relaxationTime_);
+    const auto n = static_cast<long>(particles.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
     {

@@ -253,6 +253,12 @@ private:
     vtkNew<vtkCallbackCommand> ignore_; // no callback: the event is taken and dropped
 };
 
+/// The line (from 1) of position `at` of the file's text.
+long lineOf(const std::string& text, std::size_t at)
+{
+    return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+}
+
 /// Checks the type attribute of every <DataArray> and <Array> element of the XML part (up to
 /// <AppendedData>) before VTK reads the file: VTK's XML reader dereferences a null array for
 /// a FieldData array whose type is missing or unknown (type="Mloat64", or no type attribute:
@@ -319,8 +325,8 @@ void checkArrayTypes(const std::string& path)
             }
             if (!typed || !known.count(name))
             {
-                const auto line = 1 + std::count(xml.begin(), xml.begin() + at, '\n');
-                throw FatalError(path + ":" + std::to_string(line) + ": truncated or corrupted: " +
+                throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
+                                 ": truncated or corrupted: " +
                                  (typed ? "unknown array type '" + name + "'"
                                         : std::string("an array without a type")));
             }
@@ -513,8 +519,7 @@ void checkBinaryData(const std::string& path)
         if (section == "Points" &&
             (!std::regex_search(attributes, match, componentsAttribute) || match[1] != "3"))
         {
-            throw FatalError(path + ":" +
-                             std::to_string(1 + std::count(xml.begin(), xml.begin() + at, '\n')) +
+            throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
                              ": the Points array needs NumberOfComponents=\"3\"");
         }
         std::uint64_t position = 0;
