@@ -15,3 +15,4 @@ isph_benchmark(damBreakTimeToSolution)  # wall time to T = 8.86 and the front er
 isph_benchmark(standingWaveAnalysis)     # period, decay and energy of the standing-wave tutorial
 isph_benchmark(latticeStiffness)        # the pressure gradient's lattice stiffness per kernel and h/dp
 isph_benchmark(speedVsError)            # error against wall time of the verification cases
+isph_benchmark(stability)               # hard cases run long, judged by checks fixed beforehand

@@ -12,6 +12,7 @@
 // run (default 1); --output: where results/ and RESULTS.md go (default the source's bench/).
 
 #include "SpeedVsError.hpp"
+#include "BenchSupport.hpp"
 #include "CaseMeasures.hpp"
 #include "ISPH/analysis/Gnuplot.hpp"
 #include "ISPH/core/Error.hpp"
@@ -31,6 +32,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -39,18 +41,11 @@
 #include <vector>
 
 using namespace ISPH;
-using ISPH::bench::SweepRun;
+using namespace ISPH::bench;
 using ISPH::testing::TutorialCase;
 
 namespace
 {
-
-/// A dictionary edit: the entry (a dotted path) of a case file set to `value` (created when
-/// absent), or removed when `value` is empty.
-struct Edit
-{
-    std::string file, entry, value;
-};
 
 struct Setting
 {
@@ -70,9 +65,6 @@ struct SweepCase
     std::vector<Setting> settings;
     std::function<scalar(const TutorialCase&, scalar dp)> error;
 };
-
-const std::string blockDict = "system/blockParticlesDict", control = "system/controlDict",
-                  solution = "system/isphSolution";
 
 // The settings that trade speed for accuracy, as edits of system/isphSolution and controlDict.
 Setting boomerAMG{
@@ -250,23 +242,40 @@ std::vector<SweepCase> sweepCases()
              const auto fit = testing::fitModeAmplitude(samples, geo, 0, 3);
              return samples.size() >= 60 ? 1 - fit.keptPerPeriod() : NAN;
          }});
-    return cases;
-}
 
-/// The line of a log that says why the run stopped (its last non-empty line).
-std::string lastLine(const std::string& log)
-{
-    std::istringstream in(log);
-    std::string line, last;
-    while (std::getline(in, line))
-    {
-        if (line.find_first_not_of(" \t") != std::string::npos)
-        {
-            last = line;
-        }
-    }
-    const auto first = last.find_first_not_of(" \t");
-    return last.substr(first == std::string::npos ? 0 : first, 160);
+    // The paper's still water-mud tank (section 6.2, Table 1): 0.1 m of water over 0.1 m of
+    // Bingham-Papanastasiou mud at rest for 1.5 s; eq. 44's RMS drift of the free-surface and
+    // interface rows from their still levels, averaged over 0.75-1.5 s (the tutorial's Allrun
+    // takes the second half of its 15 s).
+    cases.push_back(
+        {"stillWaterMud",
+         "waveMud/stillWaterMud",
+         "eq. 44 RMS drift of the surface and interface rows, mean over 0.75-1.5 s",
+         "RMS drift [m]",
+         "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, implicit viscosity (U CG+Jacobi 1e-10), "
+         "pressureGradient symmetric, maxCo 0.1, maxDeltaT 1e-3",
+         {0.02, 0.01, 0.005},
+         {{control, "endTime", "1.5"}, {control, "writeInterval", "0.75"}},
+         dpEdit,
+         freeSurfaceSettings(
+             {{"U tol 1e-6", {{solution, "solvers.U.tolerance", "1e-6"}}},
+              {"pressureGradient consistent", {{schemes, "pressureGradient", "consistent"}}}}),
+         [](const TutorialCase& tutorial, scalar)
+         {
+             double sum = 0;
+             int count = 0;
+             for (const auto& row : testing::readDataRows(
+                      tutorial.path("postProcessing/still/0/stillStateErrors.dat")))
+             {
+                 if (row[0] >= 0.75)
+                 {
+                     sum += row[3]; // allRms
+                     ++count;
+                 }
+             }
+             return count >= 10 ? sum / count : NAN;
+         }});
+    return cases;
 }
 
 std::mutex caseMutex; // TutorialCase numbers its copies with a counter
@@ -291,17 +300,7 @@ SweepRun runOne(const SweepCase& sweepCase, const Setting& setting, scalar dp)
         }
         edits.insert(edits.end(), setting.edits.begin(), setting.edits.end());
         edits.push_back({control, "progressInterval", "1e9"});
-        for (const Edit& edit : edits)
-        {
-            if (edit.value.empty())
-            {
-                tutorial->remove(edit.file, edit.entry);
-            }
-            else
-            {
-                tutorial->add(edit.file, edit.entry, edit.value);
-            }
-        }
+        bench::applyEdits(*tutorial, edits);
         if (tutorial->run("blockParticles") != 0)
         {
             run.status = "failed: blockParticles: " + lastLine(tutorial->log("blockParticles"));
@@ -331,62 +330,6 @@ SweepRun runOne(const SweepCase& sweepCase, const Setting& setting, scalar dp)
     return run;
 }
 
-std::string commandOutput(const std::string& command)
-{
-    std::string text;
-    if (FILE* pipe = ::popen(command.c_str(), "r"))
-    {
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-        {
-            text += buffer;
-        }
-        ::pclose(pipe);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-        text.pop_back();
-    }
-    return text;
-}
-
-std::string cpuModel()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-    {
-        if (line.rfind("model name", 0) == 0)
-        {
-            return line.substr(line.find(':') + 2);
-        }
-    }
-    return "unknown";
-}
-
-std::string loadAverage()
-{
-    std::ifstream in("/proc/loadavg");
-    std::string one, five, fifteen;
-    in >> one >> five >> fifteen;
-    return one + " " + five + " " + fifteen;
-}
-
-std::string nowUtc()
-{
-    const std::time_t now = std::time(nullptr);
-    char text[64];
-    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-    return text;
-}
-
-std::string number(double value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", value);
-    return text;
-}
-
 std::string runsTable(const std::vector<SweepRun>& runs)
 {
     std::ostringstream md;
@@ -403,6 +346,27 @@ std::string runsTable(const std::vector<SweepRun>& runs)
         md << line;
     }
     return md.str();
+}
+
+/// The sections of a RESULTS.md by case name ("## name" up to the next "## "); none when
+/// the file is missing.
+std::map<std::string, std::string> readSections(const std::string& path)
+{
+    std::map<std::string, std::string> sections;
+    std::ifstream in(path);
+    std::string line, name;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("## ", 0) == 0)
+        {
+            name = line.substr(3);
+        }
+        if (!name.empty())
+        {
+            sections[name] += line + "\n";
+        }
+    }
+    return sections;
 }
 
 } // namespace
@@ -510,57 +474,42 @@ int main(int argc, char** argv)
                 }
             }
         }
-        std::atomic<std::size_t> next{0};
         std::mutex printMutex;
-        const auto worker = [&]
-        {
-            for (std::size_t j = next++; j < work.size(); j = next++)
-            {
-                Job& job = work[j];
-                job.result = runOne(cases[job.c], cases[job.c].settings[job.s], job.dp);
-                std::lock_guard<std::mutex> lock(printMutex);
-                const SweepRun& r = job.result;
-                std::printf("[%zu/%zu] %s, %s, dp = %g: %ld particles, %ld steps, %.2f s, "
-                            "%.1f PPE it/step, error %s\n",
-                            j + 1, work.size(), r.caseName.c_str(), r.setting.c_str(), r.dp,
-                            r.particles, r.steps, r.wallSeconds, r.meanPpeIterations,
-                            r.ok() ? number(r.error).c_str() : r.status.c_str());
-                std::fflush(stdout);
-            }
-        };
-        std::vector<std::thread> pool;
-        for (int j = 0; j < jobs; ++j)
-        {
-            pool.emplace_back(worker);
-        }
-        for (std::thread& t : pool)
-        {
-            t.join();
-        }
+        runInParallel(work.size(), jobs,
+                      [&](std::size_t j)
+                      {
+                          Job& job = work[j];
+                          job.result = runOne(cases[job.c], cases[job.c].settings[job.s], job.dp);
+                          std::lock_guard<std::mutex> lock(printMutex);
+                          const SweepRun& r = job.result;
+                          std::printf("[%zu/%zu] %s, %s, dp = %g: %ld particles, %ld steps, "
+                                      "%.2f s, %.1f PPE it/step, error %s\n",
+                                      j + 1, work.size(), r.caseName.c_str(), r.setting.c_str(),
+                                      r.dp, r.particles, r.steps, r.wallSeconds,
+                                      r.meanPpeIterations,
+                                      r.ok() ? number(r.error).c_str() : r.status.c_str());
+                          std::fflush(stdout);
+                      });
         const double sweepSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-        std::ostringstream md;
-        md << "# Speed against error\n\n"
-           << "Written by `build/bin/speedVsError" << (quick ? " --quick" : "") << " --jobs "
-           << jobs << " --threads " << threads << "` (README.md, \"Speed against error\"); "
-           << (quick ? "the quick sweep: each case at its three coarsest resolutions"
-                     : "the full sweep: each case at every resolution")
-           << ". The CSV files, plots and gnuplot scripts are in `results/`.\n\n"
-           << "- machine: " << std::thread::hardware_concurrency() << " cores, " << cpuModel()
-           << "\n- threads per run: " << threads << " (OMP_NUM_THREADS), " << jobs
-           << " run(s) at once\n- commit: "
-           << commandOutput("git -C '" + std::string(ISPH_SOURCE_DIR) +
-                            "' describe --always --dirty --tags 2>/dev/null")
-           << "\n- date: " << nowUtc() << "; the sweep took " << static_cast<int>(sweepSeconds)
-           << " s\n- load average (1, 5, 15 min) at the start: " << loadBefore
-           << "; at the end: " << loadAverage() << "\n\n"
-           << "The machine is shared with other work, so the wall times are noisy (a run can "
-              "take twice as long when it shares a core); the counts - particle-steps (particles "
-              "x steps) and PPE iterations per step (the p solve and the pCorr sweeps together, "
-              "from the run summary) - do not depend on the load and tell the cost where the "
-              "wall times disagree. Wall time is ispHMudFoam's own (its run summary, output "
-              "included; blockParticles not). Speed is measured here, never asserted.\n\n";
+        // Each case's section says how and when it was run; a sweep of some cases (--case)
+        // replaces their sections of an existing RESULTS.md and keeps the others.
+        std::string command = "build/bin/speedVsError";
+        for (int i = 1; i < argc; ++i)
+        {
+            command += std::string(" ") + argv[i];
+        }
+        char runLine[512];
+        std::snprintf(runLine, sizeof runLine,
+                      "Run by `%s` (%s: %s), %d thread(s) per run, %d run(s) at once; commit %s, "
+                      "%s; that sweep took %d s, load average (1, 5, 15 min) %s at its start "
+                      "and %s at its end.\n\n",
+                      command.c_str(), quick ? "quick" : "full",
+                      quick ? "the three coarsest resolutions" : "every resolution", threads, jobs,
+                      sourceCommit().c_str(), nowUtc().c_str(), static_cast<int>(sweepSeconds),
+                      loadBefore.c_str(), loadAverage().c_str());
+        std::map<std::string, std::string> sections = readSections(output + "/RESULTS.md");
         for (std::size_t c = 0; c < cases.size(); ++c)
         {
             std::vector<SweepRun> runs;
@@ -585,9 +534,10 @@ int main(int argc, char** argv)
             {
                 std::filesystem::remove(results + "/" + sc.name + ".gp.log");
             }
+            std::ostringstream md;
             md << "## " << sc.name << "\n\n"
-               << "Tutorial `tutorials/" << sc.tutorial << "`; error: " << sc.reference << " ("
-               << sc.errorName << "). Resolutions dp =";
+               << runLine << "Tutorial `tutorials/" << sc.tutorial << "`; error: " << sc.reference
+               << " (" << sc.errorName << "). Resolutions dp =";
             for (scalar dp : sc.resolutions)
             {
                 md << " " << dp;
@@ -600,6 +550,26 @@ int main(int argc, char** argv)
                << "Fastest setting reaching each error level:\n\n"
                << bench::fastestTable(runs) << "\nAll runs:\n\n"
                << runsTable(runs) << "\n";
+            sections[sc.name] = md.str();
+        }
+        std::ostringstream md;
+        md << "# Speed against error\n\n"
+           << "Written by `build/bin/speedVsError` (README.md, \"Speed against error\"): per "
+              "case the error against the wall time of every (resolution x setting) run, on "
+              "this machine: "
+           << std::thread::hardware_concurrency() << " cores, " << cpuModel()
+           << ". Each section names the command, commit and date of its sweep. The CSV files, "
+              "plots and gnuplot scripts are in `results/`; the stability of hard cases is in "
+              "STABILITY.md (`build/bin/stability`).\n\n"
+           << "The machine is shared with other work, so the wall times are noisy (a run can "
+              "take twice as long when it shares a core); the counts - particle-steps (particles "
+              "x steps) and PPE iterations per step (the p solve and the pCorr sweeps together, "
+              "from the run summary) - do not depend on the load and tell the cost where the "
+              "wall times disagree. Wall time is ispHMudFoam's own (its run summary, output "
+              "included; blockParticles not). Speed is measured here, never asserted.\n\n";
+        for (const SweepCase& c : sweepCases())
+        {
+            md << sections[c.name];
         }
         std::ofstream(output + "/RESULTS.md") << md.str();
         std::printf("speedVsError: %zu runs in %.0f s; wrote %s/results/*.csv, *.png and "

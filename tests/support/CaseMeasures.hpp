@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +29,28 @@ inline double summaryValue(const std::string& log, const std::string& name)
         name + std::string(21 - std::min<std::size_t>(21, name.size()), ' ') + "= ";
     const auto at = log.find(key);
     return at == std::string::npos ? 0.0 : std::atof(log.c_str() + at + key.size());
+}
+
+/// The data lines of a function object's .dat file: one row of numbers each (comment lines
+/// skipped); none when the file is missing.
+inline std::vector<std::vector<double>> readDataRows(const std::string& path)
+{
+    std::ifstream in(path);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream values(line);
+        rows.emplace_back();
+        for (double value; values >> value;)
+        {
+            rows.back().push_back(value);
+        }
+    }
+    return rows;
 }
 
 /// Water at rest in a tank: the pressure against rho g (eta - z), eta the mean level of the

@@ -2,6 +2,7 @@
 // postProcessing/energy/<startTime>/phaseTotals.dat, and a restarted run writes into the
 // folder of its own start time, leaving the first run's record as it was.
 
+#include "CaseMeasures.hpp"
 #include "TutorialCase.hpp"
 
 #include "ISPH/analysis/ParticleTracksRecord.hpp"
@@ -18,32 +19,6 @@
 #include <vector>
 
 using ISPH::testing::TutorialCase;
-
-namespace
-{
-
-/// The data lines of a .dat file: one row of numbers each (comment lines skipped).
-std::vector<std::vector<double>> readRows(const std::string& path)
-{
-    std::ifstream in(path);
-    std::vector<std::vector<double>> rows;
-    for (std::string line; std::getline(in, line);)
-    {
-        if (line.empty() || line[0] == '#')
-        {
-            continue;
-        }
-        std::istringstream values(line);
-        rows.emplace_back();
-        for (double value; values >> value;)
-        {
-            rows.back().push_back(value);
-        }
-    }
-    return rows;
-}
-
-} // namespace
 
 // Columns: time, then mass, momentum x and z, kinetic and potential energy of the water.
 // The mass is conserved exactly (to 1e-12 relative); water at rest keeps its kinetic energy
@@ -64,8 +39,8 @@ TEST(FunctionObjects, PhaseTotalsRecordsAndRestartsInANewStartTimeFolder)
     const std::string second = tutorial.path("postProcessing/energy/0.1/phaseTotals.dat");
     EXPECT_NE(tutorial.text("postProcessing/energy/0/phaseTotals.dat").find("water:kinetic [J/m]"),
               std::string::npos);
-    const auto before = readRows(first);
-    const auto after = readRows(second);
+    const auto before = ISPH::testing::readDataRows(first);
+    const auto after = ISPH::testing::readDataRows(second);
     ASSERT_EQ(before.size(), 10u); // steps 10, 20, ..., 100
     ASSERT_EQ(after.size(), 10u);
     EXPECT_NEAR(before.front()[0], 0.01, 1e-9);
@@ -154,7 +129,8 @@ TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrorsAndLayeredHy
     tutorial.set("system/controlDict", "writeInterval", "1");
     ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
     ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
-    const auto rows = readRows(tutorial.path("postProcessing/still/0/stillStateErrors.dat"));
+    const auto rows =
+        ISPH::testing::readDataRows(tutorial.path("postProcessing/still/0/stillStateErrors.dat"));
     ASSERT_EQ(rows.size(), 40u); // every 50 steps of 1e-3 s
     for (const auto& row : rows)
     {

@@ -1,0 +1,151 @@
+#pragma once
+// What the benchmarks that run tutorials share (bench/speedVsError, bench/stability): a
+// dictionary edit of a tutorial's copy, the line of a log that says why a run stopped, and the
+// facts of the machine and the commit that a results file records.
+
+#include "ISPH/core/Types.hpp"
+#include "TutorialCase.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace ISPH::bench
+{
+
+/// A dictionary edit: the entry (a dotted path) of a case file set to `value` (created when
+/// absent), or removed when `value` is empty.
+struct Edit
+{
+    std::string file, entry, value;
+};
+
+inline const std::string blockDict = "system/blockParticlesDict", control = "system/controlDict",
+                         solution = "system/isphSolution", schemes = "system/isphSchemes",
+                         transport = "constant/transportProperties",
+                         waves = "constant/waveProperties";
+
+inline void applyEdits(testing::TutorialCase& tutorial, const std::vector<Edit>& edits)
+{
+    for (const Edit& edit : edits)
+    {
+        if (edit.value.empty())
+        {
+            tutorial.remove(edit.file, edit.entry);
+        }
+        else
+        {
+            tutorial.add(edit.file, edit.entry, edit.value);
+        }
+    }
+}
+
+/// The line of a log that says why the run stopped (its last non-empty line).
+inline std::string lastLine(const std::string& log)
+{
+    std::istringstream in(log);
+    std::string line, last;
+    while (std::getline(in, line))
+    {
+        if (line.find_first_not_of(" \t") != std::string::npos)
+        {
+            last = line;
+        }
+    }
+    const auto first = last.find_first_not_of(" \t");
+    return last.substr(first == std::string::npos ? 0 : first, 160);
+}
+
+/// The standard output of a shell command, trailing line breaks and blanks removed.
+inline std::string commandOutput(const std::string& command)
+{
+    std::string text;
+    if (FILE* pipe = ::popen(command.c_str(), "r"))
+    {
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+        {
+            text += buffer;
+        }
+        ::pclose(pipe);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+        text.pop_back();
+    }
+    return text;
+}
+
+inline std::string cpuModel()
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("model name", 0) == 0)
+        {
+            return line.substr(line.find(':') + 2);
+        }
+    }
+    return "unknown";
+}
+
+inline std::string loadAverage()
+{
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    in >> one >> five >> fifteen;
+    return one + " " + five + " " + fifteen;
+}
+
+inline std::string nowUtc()
+{
+    const std::time_t now = std::time(nullptr);
+    char text[64];
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    return text;
+}
+
+/// The commit of the source tree (`git describe`, "-dirty" with uncommitted changes).
+inline std::string sourceCommit()
+{
+    return commandOutput("git -C '" + std::string(ISPH_SOURCE_DIR) +
+                         "' describe --always --dirty --tags 2>/dev/null");
+}
+
+/// Calls work(0), ..., work(count - 1), `jobs` at once, in that order of starting.
+inline void runInParallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& work)
+{
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j)
+    {
+        pool.emplace_back(
+            [&]
+            {
+                for (std::size_t i = next++; i < count; i = next++)
+                {
+                    work(i);
+                }
+            });
+    }
+    for (std::thread& thread : pool)
+    {
+        thread.join();
+    }
+}
+
+inline std::string number(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
+
+} // namespace ISPH::bench
