@@ -3,14 +3,19 @@
 // dictionary edit of a tutorial's copy, the line of a log that says why a run stopped, and the
 // facts of the machine and the commit that a results file records.
 
+#include "ISPH/core/Error.hpp"
 #include "ISPH/core/Types.hpp"
 #include "TutorialCase.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -117,6 +122,77 @@ inline std::string sourceCommit()
 {
     return commandOutput("git -C '" + std::string(ISPH_SOURCE_DIR) +
                          "' describe --always --dirty --tags 2>/dev/null");
+}
+
+/// The command line every such benchmark takes: --case NAME (repeated), --jobs N (runs at
+/// once, default 1), --threads N (OMP_NUM_THREADS of each run, default 1), --output DIR
+/// (default the source's bench/), --list; and its own flags and valued options.
+struct BenchOptions
+{
+    std::vector<std::string> cases; // empty: all
+    int jobs = 1, threads = 1;
+    bool list = false;
+    std::string output = std::string(ISPH_SOURCE_DIR) + "/bench";
+    std::set<std::string> flags;
+    std::map<std::string, std::string> values;
+
+    bool selected(const std::string& name) const
+    {
+        return cases.empty() || std::find(cases.begin(), cases.end(), name) != cases.end();
+    }
+};
+
+/// Parses the command line; throws FatalError with `usage` for an unknown argument.
+inline BenchOptions parseBenchOptions(int argc, char** argv, const std::string& usage,
+                                      const std::set<std::string>& flags = {},
+                                      const std::set<std::string>& valued = {})
+{
+    BenchOptions options;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string argument = argv[i];
+        const auto value = [&]
+        {
+            if (i + 1 >= argc)
+            {
+                throw FatalError(argument + " needs a value");
+            }
+            return std::string(argv[++i]);
+        };
+        if (argument == "--case")
+        {
+            options.cases.push_back(value());
+        }
+        else if (argument == "--jobs")
+        {
+            options.jobs = std::max(1, std::atoi(value().c_str()));
+        }
+        else if (argument == "--threads")
+        {
+            options.threads = std::max(1, std::atoi(value().c_str()));
+        }
+        else if (argument == "--output")
+        {
+            options.output = value();
+        }
+        else if (argument == "--list")
+        {
+            options.list = true;
+        }
+        else if (flags.count(argument))
+        {
+            options.flags.insert(argument);
+        }
+        else if (valued.count(argument))
+        {
+            options.values[argument] = value();
+        }
+        else
+        {
+            throw FatalError("usage: " + usage);
+        }
+    }
+    return options;
 }
 
 /// Calls work(0), ..., work(count - 1), `jobs` at once, in that order of starting.

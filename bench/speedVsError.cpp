@@ -373,57 +373,20 @@ std::map<std::string, std::string> readSections(const std::string& path)
 
 int main(int argc, char** argv)
 {
-    bool quick = false, list = false;
-    int jobs = 1, threads = 1;
-    std::vector<std::string> only;
-    std::string output = std::string(ISPH_SOURCE_DIR) + "/bench";
     try
     {
-        for (int i = 1; i < argc; ++i)
-        {
-            const std::string argument = argv[i];
-            const auto value = [&]
-            {
-                if (i + 1 >= argc)
-                {
-                    throw FatalError(argument + " needs a value");
-                }
-                return std::string(argv[++i]);
-            };
-            if (argument == "--quick")
-            {
-                quick = true;
-            }
-            else if (argument == "--list")
-            {
-                list = true;
-            }
-            else if (argument == "--case")
-            {
-                only.push_back(value());
-            }
-            else if (argument == "--jobs")
-            {
-                jobs = std::max(1, std::atoi(value().c_str()));
-            }
-            else if (argument == "--threads")
-            {
-                threads = std::max(1, std::atoi(value().c_str()));
-            }
-            else if (argument == "--output")
-            {
-                output = value();
-            }
-            else
-            {
-                throw FatalError("usage: speedVsError [--quick] [--case NAME]... [--jobs N] "
-                                 "[--threads N] [--output DIR] [--list]");
-            }
-        }
+        const BenchOptions options = parseBenchOptions(
+            argc, argv,
+            "speedVsError [--quick] [--case NAME]... [--jobs N] [--threads N] [--output DIR] "
+            "[--list]",
+            {"--quick"});
+        const bool quick = options.flags.count("--quick") > 0;
+        const int jobs = options.jobs, threads = options.threads;
+        const std::string& output = options.output;
         std::vector<SweepCase> cases;
         for (SweepCase& c : sweepCases())
         {
-            if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end())
+            if (options.selected(c.name))
             {
                 if (quick && c.resolutions.size() > 3)
                 {
@@ -436,7 +399,7 @@ int main(int argc, char** argv)
         {
             throw FatalError("no case of that name (--list names them)");
         }
-        if (list)
+        if (options.list)
         {
             for (const SweepCase& c : cases)
             {

@@ -17,6 +17,7 @@
 
 #include "BenchSupport.hpp"
 #include "CaseMeasures.hpp"
+#include "ISPH/analysis/WaveProbes.hpp"
 #include "ISPH/core/Error.hpp"
 #include "ISPH/io/ParticleIO.hpp"
 #include "TutorialCase.hpp"
@@ -350,28 +351,30 @@ Check surgeFront(const Run& run)
             std::nullopt};
 }
 
-/// The highest fluid particle above the still depth over the written times, over the
-/// amplitude (a figure: the crest of a solitary wave).
-std::function<Check(const Run&)> crestHeight(double depth, double amplitude)
+/// The crest at each gauge of surfaceElevation `gauges` with x <= `lastX` (before the wave
+/// reflected by the far wall is back), over the amplitude: a figure.
+std::function<Check(const Run&)> crestAtGauges(double amplitude, double lastX)
 {
-    return [depth, amplitude](const Run& run)
+    return [amplitude, lastX](const Run& run)
     {
-        double top = 0, at = 0;
-        for (const TimeFolder& folder : run.tutorial.times())
+        const GaugeRecords records =
+            readSurfaceElevation(run.tutorial.path("postProcessing/gauges/0/surfaceElevation.dat"));
+        std::string crests;
+        for (std::size_t g = 0; g < records.x.size(); ++g)
         {
-            const ParticleSet particles =
-                readParticles(run.tutorial.path(folder.name + "/particles.vtp"));
-            for (std::size_t i = 0; i < particles.size(); ++i)
+            if (records.x[g] > lastX)
             {
-                if (particles.kind[i] == ParticleKind::fluid && particles.z[i] - depth > top)
-                {
-                    top = particles.z[i] - depth;
-                    at = folder.value;
-                }
+                continue;
             }
+            double crest = 0;
+            for (const scalar eta : records.eta[g])
+            {
+                crest = std::isfinite(eta) ? std::max(crest, double(eta)) : crest;
+            }
+            crests += (crests.empty() ? "" : ", ") +
+                      format("x = %g m: %.3g", records.x[g], crest / amplitude);
         }
-        return Check{"highest fluid particle above the still level / a",
-                     format("%.3g (at t = %.3g s)", top / amplitude, at), std::nullopt};
+        return Check{"crest at the gauges / a", crests, std::nullopt};
     };
 }
 
@@ -502,7 +505,7 @@ std::vector<StabilityCase> stabilityCases()
          6.5,
          {{waves, "waveMaker.amplitude", "0.05"}},
          {},
-         {crestHeight(0.1, 0.05)}},
+         {crestAtGauges(0.05, 4)}},
         {"waveOverMud30",
          "waveMud/waveOverMud",
          "the wave-over-mud flume (dp 0.02, Newtonian mud nu 1e-2) for 30 s instead of 14",
@@ -582,57 +585,21 @@ std::string verdict(const Check& check)
 
 int main(int argc, char** argv)
 {
-    int jobs = 1, threads = 1;
-    bool list = false;
-    std::vector<std::string> only;
-    std::string output = std::string(ISPH_SOURCE_DIR) + "/bench", keep;
     try
     {
-        for (int i = 1; i < argc; ++i)
-        {
-            const std::string argument = argv[i];
-            const auto value = [&]
-            {
-                if (i + 1 >= argc)
-                {
-                    throw FatalError(argument + " needs a value");
-                }
-                return std::string(argv[++i]);
-            };
-            if (argument == "--case")
-            {
-                only.push_back(value());
-            }
-            else if (argument == "--jobs")
-            {
-                jobs = std::max(1, std::atoi(value().c_str()));
-            }
-            else if (argument == "--threads")
-            {
-                threads = std::max(1, std::atoi(value().c_str()));
-            }
-            else if (argument == "--output")
-            {
-                output = value();
-            }
-            else if (argument == "--keep")
-            {
-                keep = value();
-            }
-            else if (argument == "--list")
-            {
-                list = true;
-            }
-            else
-            {
-                throw FatalError("usage: stability [--case NAME]... [--jobs N] [--threads N] "
-                                 "[--output DIR] [--keep DIR] [--list]");
-            }
-        }
+        const BenchOptions options = parseBenchOptions(
+            argc, argv,
+            "stability [--case NAME]... [--jobs N] [--threads N] [--output DIR] [--keep DIR] "
+            "[--list]",
+            {}, {"--keep"});
+        const int jobs = options.jobs, threads = options.threads;
+        const std::string& output = options.output;
+        const std::string keep =
+            options.values.count("--keep") ? options.values.at("--keep") : std::string();
         std::vector<StabilityCase> cases;
         for (StabilityCase& c : stabilityCases())
         {
-            if (only.empty() || std::find(only.begin(), only.end(), c.name) != only.end())
+            if (options.selected(c.name))
             {
                 cases.push_back(std::move(c));
             }
@@ -641,7 +608,7 @@ int main(int argc, char** argv)
         {
             throw FatalError("no case of that name (--list names them)");
         }
-        if (list)
+        if (options.list)
         {
             for (const StabilityCase& c : cases)
             {

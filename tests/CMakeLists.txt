@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB_RECURSE ISPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unitTests ${ISPH_UNIT_TESTS})
 target_link_libraries(unitTests PRIVATE ISPH GTest::gtest GTest::gtest_main)
-target_include_directories(unitTests PRIVATE ${PROJECT_SOURCE_DIR}/bench) # SpeedVsError.hpp
+target_include_directories(unitTests PRIVATE ${PROJECT_SOURCE_DIR}/bench # SpeedVsError.hpp, BenchSupport.hpp
+                           ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(unitTests PRIVATE
     ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ISPH_TEST_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs"
