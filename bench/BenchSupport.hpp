@@ -217,6 +217,38 @@ inline void runInParallel(std::size_t count, int jobs, const std::function<void(
     }
 }
 
+/// The sections of a results file (RESULTS.md, STABILITY.md) by case name ("## name" up to the next
+/// "## "); none when the file is missing.
+inline std::map<std::string, std::string> readSections(const std::string& path)
+{
+    std::map<std::string, std::string> sections;
+    std::ifstream in(path);
+    std::string line, name;
+    while (std::getline(in, line))
+    {
+        if (line.rfind("## ", 0) == 0)
+        {
+            name = line.substr(3);
+        }
+        if (!name.empty())
+        {
+            sections[name] += line + "\n";
+        }
+    }
+    return sections;
+}
+
+/// The command line as typed (argv joined by blanks), for a results file.
+inline std::string commandLine(int argc, char** argv)
+{
+    std::string command = argc > 0 ? argv[0] : "";
+    for (int i = 1; i < argc; ++i)
+    {
+        command += std::string(" ") + argv[i];
+    }
+    return command;
+}
+
 inline std::string number(double value)
 {
     char text[32];

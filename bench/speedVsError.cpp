@@ -348,27 +348,6 @@ std::string runsTable(const std::vector<SweepRun>& runs)
     return md.str();
 }
 
-/// The sections of a RESULTS.md by case name ("## name" up to the next "## "); none when
-/// the file is missing.
-std::map<std::string, std::string> readSections(const std::string& path)
-{
-    std::map<std::string, std::string> sections;
-    std::ifstream in(path);
-    std::string line, name;
-    while (std::getline(in, line))
-    {
-        if (line.rfind("## ", 0) == 0)
-        {
-            name = line.substr(3);
-        }
-        if (!name.empty())
-        {
-            sections[name] += line + "\n";
-        }
-    }
-    return sections;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -458,11 +437,7 @@ int main(int argc, char** argv)
 
         // Each case's section says how and when it was run; a sweep of some cases (--case)
         // replaces their sections of an existing RESULTS.md and keeps the others.
-        std::string command = "build/bin/speedVsError";
-        for (int i = 1; i < argc; ++i)
-        {
-            command += std::string(" ") + argv[i];
-        }
+        const std::string command = commandLine(argc, argv);
         char runLine[512];
         std::snprintf(runLine, sizeof runLine,
                       "Run by `%s` (%s: %s), %d thread(s) per run, %d run(s) at once; commit %s, "

@@ -32,6 +32,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -351,11 +352,12 @@ Check surgeFront(const Run& run)
             std::nullopt};
 }
 
-/// The crest at each gauge of surfaceElevation `gauges` with x <= `lastX` (before the wave
-/// reflected by the far wall is back), over the amplitude: a figure.
-std::function<Check(const Run&)> crestAtGauges(double amplitude, double lastX)
+/// The crest above the still depth at each gauge of surfaceElevation `gauges` (which records
+/// the surface height z) with x <= `lastX` (before the wave reflected by the far wall is
+/// back), over the amplitude: a figure.
+std::function<Check(const Run&)> crestAtGauges(double depth, double amplitude, double lastX)
 {
-    return [amplitude, lastX](const Run& run)
+    return [depth, amplitude, lastX](const Run& run)
     {
         const GaugeRecords records =
             readSurfaceElevation(run.tutorial.path("postProcessing/gauges/0/surfaceElevation.dat"));
@@ -367,14 +369,14 @@ std::function<Check(const Run&)> crestAtGauges(double amplitude, double lastX)
                 continue;
             }
             double crest = 0;
-            for (const scalar eta : records.eta[g])
+            for (const scalar height : records.eta[g])
             {
-                crest = std::isfinite(eta) ? std::max(crest, double(eta)) : crest;
+                crest = std::isfinite(height) ? std::max(crest, height - depth) : crest;
             }
             crests += (crests.empty() ? "" : ", ") +
                       format("x = %g m: %.3g", records.x[g], crest / amplitude);
         }
-        return Check{"crest at the gauges / a", crests, std::nullopt};
+        return Check{"crest above the still level at the gauges / a", crests, std::nullopt};
     };
 }
 
@@ -505,7 +507,7 @@ std::vector<StabilityCase> stabilityCases()
          6.5,
          {{waves, "waveMaker.amplitude", "0.05"}},
          {},
-         {crestAtGauges(0.05, 4)}},
+         {crestAtGauges(0.1, 0.05, 4)}},
         {"waveOverMud30",
          "waveMud/waveOverMud",
          "the wave-over-mud flume (dp 0.02, Newtonian mud nu 1e-2) for 30 s instead of 14",
@@ -637,23 +639,23 @@ int main(int argc, char** argv)
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-        std::ostringstream md;
+        // Each case's section says how and when it ran; a run of some cases (--case) replaces
+        // their sections of an existing STABILITY.md and keeps the others.
+        char runLine[512];
+        std::snprintf(runLine, sizeof runLine,
+                      "Run by `%s` (%d thread(s) per run, %d run(s) at once); commit %s, %s; "
+                      "that run took %d s, load average (1, 5, 15 min) %s at its start and %s "
+                      "at its end.\n\n",
+                      commandLine(argc, argv).c_str(), threads, jobs, sourceCommit().c_str(),
+                      nowUtc().c_str(), static_cast<int>(seconds), loadBefore.c_str(),
+                      loadAverage().c_str());
+        std::map<std::string, std::string> sections = readSections(output + "/STABILITY.md");
         int failed = 0;
-        md << "# Stability on hard cases\n\n"
-           << "Written by `build/bin/stability --jobs " << jobs << " --threads " << threads
-           << "` (README.md, \"Speed against error\"). Each case runs a tutorial with the edits "
-              "named, as a user runs it, and is judged by checks fixed before the run: it runs "
-              "to its endTime; no fluid particle outside the bounding box of the wall particles "
-              "(sides and bottom) at any written time; the mass of each phase conserved to "
-              "1e-12; and the case's own. A `figure` is reported, not judged.\n\n"
-           << "- machine: " << std::thread::hardware_concurrency() << " cores, " << cpuModel()
-           << "\n- commit: " << sourceCommit() << "\n- date: " << nowUtc() << "; the runs took "
-           << static_cast<int>(seconds) << " s\n- load average at the start: " << loadBefore
-           << "; at the end: " << loadAverage() << "\n\n";
         for (std::size_t i = 0; i < cases.size(); ++i)
         {
+            std::ostringstream md;
             md << "## " << cases[i].name << "\n\n"
-               << cases[i].what << " (`tutorials/" << cases[i].tutorial << "`).\n\n"
+               << runLine << cases[i].what << " (`tutorials/" << cases[i].tutorial << "`).\n\n"
                << "| check | result | figure |\n|---|---|---|\n";
             for (const Check& check : results[i])
             {
@@ -662,6 +664,22 @@ int main(int argc, char** argv)
                    << " |\n";
             }
             md << "\n";
+            sections[cases[i].name] = md.str();
+        }
+        std::ostringstream md;
+        md << "# Stability on hard cases\n\n"
+           << "Written by `build/bin/stability` (README.md, \"Stability on hard cases\") on "
+              "this machine: "
+           << std::thread::hardware_concurrency() << " cores, " << cpuModel()
+           << ". Each case runs a tutorial with the edits named, as a user runs it, and is "
+              "judged by checks fixed before the run: it runs to its endTime; no fluid particle "
+              "outside the bounding box of the wall particles (sides and bottom) at any written "
+              "time; the mass of each phase conserved to 1e-12; and the case's own. A `figure` "
+              "is reported, not judged. Each section names the command, commit and date of its "
+              "run.\n\n";
+        for (const StabilityCase& c : stabilityCases())
+        {
+            md << sections[c.name];
         }
         std::filesystem::create_directories(output);
         std::ofstream(output + "/STABILITY.md") << md.str();
