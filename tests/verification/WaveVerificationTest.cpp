@@ -4,6 +4,7 @@
 // linear theory and its height near the paddle.
 
 #include "ISPH/dictionary/Dictionary.hpp"
+#include "ISPH/io/ParticleIO.hpp"
 #include "ISPH/theory/LinearWaves.hpp"
 #include "ISPH/waves/PistonWaveMaker.hpp"
 #include "SolverRuns.hpp"
@@ -226,4 +227,56 @@ TEST(WaveVerification, SolitaryAndTimeSeriesPaddlesRun)
                   .find("timeSeries 'constant/paddle.dat', 2 rows over 0-0.1 s, stroke 0.002 m"),
               std::string::npos)
         << tutorial->log("ispHMudFoam");
+}
+
+// The massTransport tutorial's chain, coarse (dp = 0.025 m: four mud rows) and short (the
+// ramp's three periods, 3.3 s): the solver, then massTransport over the two periods from
+// t = 1.1 s for 0.5 <= x <= 2.5 m. Every mud particle that starts the window in it is in one
+// bin of the profile (the counts add up, exactly), and the mud, driven through the water,
+// drifts far slower than the paddle's orbital speed (pi H / T = 0.14 m/s; the full tutorial's
+// mud drifts at 0.1-1.8 mm/s): below 1 cm/s in every bin.
+TEST(WaveVerification, MassTransportTutorialBinsEveryMudParticle)
+{
+    TutorialCase tutorial("waveMud/massTransport");
+    tutorial.set("system/blockParticlesDict", "dp", "0.025");
+    tutorial.set("system/controlDict", "endTime", "3.3");
+    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    ASSERT_EQ(tutorial.run("massTransport", "-case '" + tutorial.path() +
+                                                "' -time 1.1:3.3 -xmin 0.5 -xmax 2.5 -dz 0.025"),
+              0)
+        << tutorial.log("massTransport");
+    EXPECT_NE(tutorial.log("massTransport").find("2 periods"), std::string::npos)
+        << tutorial.log("massTransport");
+
+    const ParticleSet start = readParticles(tutorial.path("1.1/particles.vtp"));
+    int mudInWindow = 0;
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        mudInWindow += start.kind[i] == ParticleKind::fluid && start.phase[i] == 1 &&
+                       start.x[i] >= 0.5 && start.x[i] <= 2.5;
+    }
+    ASSERT_GT(mudInWindow, 0);
+    // Columns: z, u_water, u_mud, u_all, n_water, n_mud, n_all.
+    std::ifstream in(tutorial.path("postProcessing/massTransport/massTransport.dat"));
+    int binned = 0, mudBins = 0;
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#')
+        {
+            continue;
+        }
+        std::istringstream row(line);
+        std::string z, water, mud, all;
+        int nWater = 0, nMud = 0;
+        row >> z >> water >> mud >> all >> nWater >> nMud;
+        binned += nMud;
+        if (nMud > 0)
+        {
+            ++mudBins;
+            EXPECT_LT(std::abs(std::stod(mud)), 0.01) << "bin at z = " << z;
+        }
+    }
+    EXPECT_EQ(binned, mudInWindow);
+    EXPECT_GE(mudBins, 4); // the four mud rows, each in its bin or more
 }
