@@ -524,6 +524,8 @@ void checkBinaryData(const std::string& path)
                              "Strips|Polys|Piece)\\b([^>]*)>");
     const std::regex nameAttribute("\\bName=\"([^\"]*)\"");
     const std::regex offsetAttribute("\\boffset=\"\\s*([0-9]+)\\s*\"");
+    const std::regex anyOffsetAttribute("\\boffset=\"([^\"]*)\"");
+    const std::regex wholeNumber("\\s*[0-9]+\\s*");
     const std::regex binaryAttribute("\\bformat=\"binary\"");
     const std::regex typeAttribute("\\btype=\"([A-Za-z0-9]+)\"");
     const std::regex componentsAttribute("\\bNumberOfComponents=\"\\s*([0-9]+)\\s*\"");
@@ -574,6 +576,19 @@ void checkBinaryData(const std::string& path)
         {
             throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
                              ": the Points array needs NumberOfComponents=\"3\"");
+        }
+        // An offset that is not a whole number ("1S0") VTK reads as its leading digits, the
+        // middle of another array's block (SEGV in vtkXMLDataParser::ReadBlock, found by
+        // fuzzParticleFile after 261 481 executions).
+        if (std::regex_search(attributes, match, anyOffsetAttribute) &&
+            !std::regex_match(match[1].str(), wholeNumber))
+        {
+            const std::string offset = match[1].str().substr(0, 24);
+            const std::string name =
+                std::regex_search(attributes, match, nameAttribute) ? match[1].str() : "?";
+            throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
+                             ": truncated or corrupted: the offset \"" + offset + "\" of array '" +
+                             name + "' is not a whole number");
         }
         std::uint64_t position = 0;
         if (raw && std::regex_search(attributes, match, offsetAttribute))

@@ -411,6 +411,28 @@ TEST(ParticleIO, AppendedArraySharingAnotherArraysDataIsRefusedNamingTheLine)
     fs::remove_all(dir);
 }
 
+TEST(ParticleIO, AppendedOffsetThatIsNotAWholeNumberIsRefusedNamingTheLine)
+{
+    const fs::path dir = freshDirectory("offsetNotANumber");
+    const std::string path = (dir / "particles.vtp").string();
+    writeParticles(path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
+    const std::string bytes = fileBytes(path);
+    // The third array's offset given a letter after its first digit, as the fuzzer's "1S0".
+    std::size_t at = bytes.find("offset=\"");
+    for (int k = 0; k < 2; ++k)
+    {
+        at = bytes.find("offset=\"", at + 1);
+    }
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t value = at + std::string("offset=\"").size();
+    std::string damaged = bytes;
+    damaged[value + 1] = 'S';
+    expectRefused(path, damaged,
+                  path + ":" + lineAt(bytes, at) + ": truncated or corrupted: the offset \"",
+                  "an offset that is not a whole number");
+    fs::remove_all(dir);
+}
+
 TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
 {
     const fs::path dir = freshDirectory("atomic");
