@@ -68,8 +68,21 @@ struct Run
     {
         return totals[row][1 + 5 * phase + quantity];
     }
+    /// The fluid's RMS speed sqrt(2 KE / M) at a record, all phases together.
+    double rmsSpeed(std::size_t row) const;
 };
 constexpr int massColumn = 0, kineticColumn = 3, potentialColumn = 4;
+
+double Run::rmsSpeed(std::size_t row) const
+{
+    double kinetic = 0, mass = 0;
+    for (std::size_t phase = 0; phase < phases(); ++phase)
+    {
+        kinetic += column(row, phase, kineticColumn);
+        mass += column(row, phase, massColumn);
+    }
+    return std::sqrt(2 * kinetic / mass);
+}
 
 struct StabilityCase
 {
@@ -213,13 +226,7 @@ std::function<Check(const Run&)> restingSpeed(double limit)
         double worst = 0, at = 0;
         for (std::size_t row = 0; row < run.totals.size(); ++row)
         {
-            double kinetic = 0, mass = 0;
-            for (std::size_t phase = 0; phase < run.phases(); ++phase)
-            {
-                kinetic += run.column(row, phase, kineticColumn);
-                mass += run.column(row, phase, massColumn);
-            }
-            const double speed = std::sqrt(2 * kinetic / mass);
+            const double speed = run.rmsSpeed(row);
             if (speed > worst)
             {
                 worst = speed;
@@ -236,23 +243,13 @@ std::function<Check(const Run&)> restingSpeed(double limit)
 /// most its mean over the second tenth (after the start's transient).
 Check speedDecays(const Run& run)
 {
-    const auto speed = [&](std::size_t row)
-    {
-        double kinetic = 0, mass = 0;
-        for (std::size_t phase = 0; phase < run.phases(); ++phase)
-        {
-            kinetic += run.column(row, phase, kineticColumn);
-            mass += run.column(row, phase, massColumn);
-        }
-        return std::sqrt(2 * kinetic / mass);
-    };
     const std::size_t tenth = run.totals.size() / 10;
     const auto mean = [&](std::size_t from)
     {
         double sum = 0;
         for (std::size_t row = from; row < from + tenth; ++row)
         {
-            sum += speed(row);
+            sum += run.rmsSpeed(row);
         }
         return sum / tenth;
     };
