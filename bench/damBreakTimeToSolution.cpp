@@ -4,6 +4,8 @@
 // command line; prints the wall time of ispHMudFoam and the surge-front error against
 // Martin & Moyce (1952), mean and largest over 0.83 <= T <= 2.5. It asserts nothing.
 //   damBreakTimeToSolution [N = 50] [solver = BoomerAMG | BiCGSTAB] [reuseHierarchy = 1]
+//                          [maxCo = the tutorial's]
+// A maxCo given also lifts the tutorial's maxDeltaT, so that maxCo alone sets the step.
 
 #include "CaseMeasures.hpp"
 #include "ISPH/core/Error.hpp"
@@ -25,13 +27,15 @@ int main(int argc, char** argv)
     const int across = argc > 1 ? std::atoi(argv[1]) : 50;
     const std::string solver = argc > 2 ? argv[2] : "BoomerAMG";
     const int reuse = argc > 3 ? std::atoi(argv[3]) : 1;
+    const std::string maxCo = argc > 4 ? argv[4] : "";
     try
     {
-        if (across < 5 || (solver != "BoomerAMG" && solver != "BiCGSTAB") || reuse < 1 ||
-            (reuse > 1 && solver != "BoomerAMG"))
+        if (argc > 5 || across < 5 || (solver != "BoomerAMG" && solver != "BiCGSTAB") ||
+            reuse < 1 || (reuse > 1 && solver != "BoomerAMG") ||
+            (!maxCo.empty() && !(std::atof(maxCo.c_str()) > 0)))
         {
             throw FatalError("usage: damBreakTimeToSolution [N >= 5] [BoomerAMG | BiCGSTAB] "
-                             "[reuseHierarchy >= 1, BoomerAMG only]");
+                             "[reuseHierarchy >= 1, BoomerAMG only] [maxCo > 0]");
         }
         const scalar a = 0.146, g = 9.81;
         const scalar scale = std::sqrt(2 * g / a); // T = t scale
@@ -39,6 +43,11 @@ int main(int argc, char** argv)
         tutorial.set("system/blockParticlesDict", "dp", formatScalar(a / across));
         tutorial.set("system/controlDict", "endTime", formatScalar(8.86 / scale));
         tutorial.set("system/controlDict", "writeInterval", "0.01");
+        if (!maxCo.empty())
+        {
+            tutorial.set("system/controlDict", "maxCo", maxCo);
+            tutorial.set("system/controlDict", "maxDeltaT", "1");
+        }
         if (solver == "BoomerAMG")
         {
             tutorial.remove("system/isphSolution", "solvers.p.preconditioner");
@@ -63,13 +72,14 @@ int main(int argc, char** argv)
         const SurgeFrontError front = surgeFrontError(surgeFront(tutorial, a, g));
         const std::string log = tutorial.log("ispHMudFoam");
         std::printf("dam break to T = 8.86, dp = a/%d (%zu particles), %s%s, OMP_NUM_THREADS=%s: "
-                    "%.1f s of wall time (%ld steps); surge front vs Martin & Moyce over "
+                    "%.1f s of wall time (%ld steps, maxCo %s); surge front vs Martin & Moyce over "
                     "0.83 <= T <= 2.5: mean |error| %.1f%%, largest %.1f%% (%d times)\n",
                     across, static_cast<std::size_t>(summaryValue(log, "particles")),
                     solver.c_str(),
                     reuse > 1 ? (" reuseHierarchy " + std::to_string(reuse)).c_str() : "",
                     std::getenv("OMP_NUM_THREADS") ? std::getenv("OMP_NUM_THREADS") : "unset", wall,
-                    static_cast<long>(summaryValue(log, "steps")), 100 * front.mean,
+                    static_cast<long>(summaryValue(log, "steps")),
+                    maxCo.empty() ? "as the tutorial" : maxCo.c_str(), 100 * front.mean,
                     100 * front.largest, front.times);
     }
     catch (const std::exception& error)

@@ -532,7 +532,13 @@ void checkBinaryData(const std::string& path)
     const std::regex countAttribute(
         "\\bNumberOf(Points|Verts|Lines|Strips|Polys)=\"\\s*([0-9]+)\\s*\"");
     std::map<std::string, std::uint64_t> counts; // of the current piece
-    std::set<std::uint64_t> offsets;             // of the appended arrays so far
+    // The appended arrays' blocks so far: where each starts, where it ends and whose it is.
+    struct Block
+    {
+        std::uint64_t end;
+        std::string name;
+    };
+    std::map<std::uint64_t, Block> blocks;
     std::string section;
     std::uint64_t total = 0; // uncompressed bytes of all arrays
     bool allBinary = true;   // no array in ASCII (or appended base64), which `total` misses
@@ -594,16 +600,6 @@ void checkBinaryData(const std::string& path)
         if (raw && std::regex_search(attributes, match, offsetAttribute))
         {
             position = start + number(match[1], "the offset of an array");
-            // Each array has its own block: VTK 9.1 reading a String array from another
-            // array's (Int64) block crashed (SEGV in vtkXMLReader::ReadArrayValues, found by
-            // fuzzParticleFile).
-            if (!offsets.insert(position).second)
-            {
-                throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
-                                 ": truncated or corrupted: an array whose appended data "
-                                 "(offset " +
-                                 match[1].str() + ") is another array's");
-            }
         }
         else if (std::regex_search(attributes, match, binaryAttribute))
         {
@@ -618,7 +614,8 @@ void checkBinaryData(const std::string& path)
         }
         const std::string name =
             std::regex_search(attributes, match, nameAttribute) ? match[1].str() : "?";
-        std::uint64_t bytes = 0; // uncompressed
+        std::uint64_t bytes = 0;  // uncompressed
+        std::uint64_t extent = 0; // where the array's data ends, its header included
         if (compressed)
         {
             const std::uint64_t blocks = readHeader(name, position);
@@ -639,7 +636,8 @@ void checkBinaryData(const std::string& path)
                     break;
                 }
             }
-            if (position + (3 + blocks) * headerSize + stored > size)
+            extent = position + (3 + blocks) * headerSize + stored;
+            if (extent > size)
             {
                 corrupted(name, "has its data past the end of the " +
                                     std::string(raw ? "file (" : "array (") + std::to_string(size) +
@@ -656,12 +654,38 @@ void checkBinaryData(const std::string& path)
         else
         {
             bytes = readHeader(name, position);
-            if (position + headerSize + bytes > size)
+            extent = position + headerSize + bytes;
+            if (extent > size)
             {
                 corrupted(name, "has its data past the end of the " +
                                     std::string(raw ? "file (" : "array (") + std::to_string(size) +
                                     " bytes)");
             }
+        }
+        // Each array has its own block: VTK 9.1 reading a String array from another
+        // array's (Int64) block crashed (SEGV in vtkXMLReader::ReadArrayValues, found by
+        // fuzzParticleFile); an offset into the middle of another block is refused as well.
+        if (raw)
+        {
+            const auto next = blocks.lower_bound(position);
+            const auto overlapped =
+                next != blocks.end() && next->first < extent
+                    ? next
+                    : (next != blocks.begin() && std::prev(next)->second.end > position
+                           ? std::prev(next)
+                           : blocks.end());
+            if (overlapped != blocks.end())
+            {
+                throw FatalError(path + ":" + std::to_string(lineOf(xml, at)) +
+                                 ": truncated or corrupted: the appended data of array '" + name +
+                                 "' (offset " + std::to_string(position - start) + ", " +
+                                 std::to_string(extent - position) +
+                                 " bytes) overlap those of "
+                                 "array '" +
+                                 overlapped->second.name + "' (offset " +
+                                 std::to_string(overlapped->first - start) + ")");
+            }
+            blocks.emplace(position, Block{extent, name});
         }
         total += bytes;
         const std::string type =

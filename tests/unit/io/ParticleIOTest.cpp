@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -406,8 +408,64 @@ TEST(ParticleIO, AppendedArraySharingAnotherArraysDataIsRefusedNamingTheLine)
     damaged.replace(value, close - value, "0" + std::string(close - value - 1, ' '));
     expectRefused(path, damaged,
                   path + ":" + lineAt(bytes, second) +
-                      ": truncated or corrupted: an array whose appended data",
+                      ": truncated or corrupted: the appended data of array '",
                   "an array sharing another array's data");
+    fs::remove_all(dir);
+}
+
+// An appended array whose offset points into the middle of another array's block, where the
+// bytes read as a valid header for its own size: VTK would take another array's bytes for this
+// one's (no valid file has blocks that overlap). Refused, naming the file, the line and both
+// arrays.
+TEST(ParticleIO, AppendedOffsetIntoAnotherArraysBlockIsRefusedNamingBothArrays)
+{
+    const fs::path dir = freshDirectory("offsetInsideBlock");
+    const std::string path = (dir / "particles.vtp").string();
+    writeParticles(path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
+    const std::string bytes = fileBytes(path);
+    ASSERT_NE(bytes.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    const std::size_t headerSize =
+        bytes.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+    const std::size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    const auto header = [&](std::size_t at)
+    {
+        std::uint64_t value = 0;
+        std::memcpy(&value, bytes.data() + data + at, headerSize);
+        return value;
+    };
+    const auto offsetOf = [&](const std::string& name)
+    {
+        const std::size_t element = bytes.find("Name=\"" + name + "\"");
+        const std::size_t value =
+            bytes.find("offset=\"", element) + std::string("offset=\"").size();
+        return std::make_pair(value, bytes.find('"', value));
+    };
+    // TimeValue (one Float64) is read from inside the compressed data of p (20 Float64), where
+    // the header of one compressed block of 8 bytes is written.
+    const auto [timeStart, timeEnd] = offsetOf("TimeValue");
+    const auto [pStart, pEnd] = offsetOf("p");
+    const std::string pOffset = bytes.substr(pStart, pEnd - pStart);
+    const std::size_t pBlock = std::stoul(pOffset);
+    ASSERT_EQ(header(pBlock), 1u); // one compressed block, stored in header(pBlock + 3 h) bytes
+    const std::uint64_t pExtent = 4 * headerSize + header(pBlock + 3 * headerSize);
+    const std::size_t inside = pBlock + 4 * headerSize + 8;
+    ASSERT_LT(inside + 4 * headerSize, pBlock + pExtent);
+    std::string damaged = bytes;
+    const std::uint64_t fake[4] = {1, 8, 8, 8};
+    for (int k = 0; k < 4; ++k)
+    {
+        damaged.replace(data + inside + k * headerSize, headerSize,
+                        std::string(reinterpret_cast<const char*>(&fake[k]), headerSize));
+    }
+    damaged.replace(timeStart, timeEnd - timeStart, std::to_string(inside));
+    const std::size_t pressureElement = damaged.rfind('<', damaged.find("Name=\"p\""));
+    expectRefused(path, damaged,
+                  path + ":" + lineAt(damaged, pressureElement) +
+                      ": truncated or corrupted: the appended data of array 'p' (offset " +
+                      pOffset + ", " + std::to_string(pExtent) +
+                      " bytes) overlap those of array 'TimeValue' (offset " +
+                      std::to_string(inside) + ")",
+                  "an offset into another array's block");
     fs::remove_all(dir);
 }
 
