@@ -201,7 +201,7 @@ std::vector<SweepCase> sweepCases()
                      {a / 15, a / 20, a / 30, a / 40},
                      {{control, "endTime", "0.22"}},
                      dpEdit,
-                     freeSurfaceSettings({maxCo("0.2")}),
+                     freeSurfaceSettings({maxCo("0.2"), maxCo("0.5")}),
                      [a](const TutorialCase& tutorial, scalar)
                      {
                          const auto error =

@@ -27,8 +27,10 @@ scalar kernelAtSpacing(const Discretisation& discretisation)
 ParticleShifting::ParticleShifting(const Dictionary& dict, const Discretisation& discretisation)
     : ParticleModel("shifting", constrainPositionsHook),
       coefficient_(dict.getOrDefault<scalar>("coefficient", 4.0)),
-      maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1)), h_(discretisation.kernel().h()),
-      dp_(discretisation.dp()), Wdp_(kernelAtSpacing(discretisation))
+      maxShift_(dict.getOrDefault<scalar>("maxShift", 0.1)),
+      maxDiffusionNumber_(dict.getOrDefault<scalar>("maxDiffusionNumber", 0.35)),
+      h_(discretisation.kernel().h()), dp_(discretisation.dp()),
+      Wdp_(kernelAtSpacing(discretisation))
 {
     if (!(coefficient_ >= 0))
     {
@@ -37,6 +39,11 @@ ParticleShifting::ParticleShifting(const Dictionary& dict, const Discretisation&
     if (!(maxShift_ > 0 && maxShift_ <= 0.5))
     {
         dict.error("maxShift", "the largest shift (in units of dp) must lie in (0, 0.5]");
+    }
+    if (!(maxDiffusionNumber_ > 0 && maxDiffusionNumber_ <= 1))
+    {
+        dict.error("maxDiffusionNumber",
+                   "the largest diffusion number D / h^2 of a shift must lie in (0, 1]");
     }
 }
 
@@ -63,7 +70,8 @@ void ParticleShifting::constrainPositions(StepContext& step)
                 std::max(speed2, particles.u[i] * particles.u[i] + particles.w[i] * particles.w[i]);
         }
     }
-    const scalar D = coefficient_ * h_ * std::sqrt(speed2) * dt;
+    const scalar D =
+        std::min(coefficient_ * h_ * std::sqrt(speed2) * dt, maxDiffusionNumber_ * h_ * h_);
     // Concentration gradient, and the outward normal from it.
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
