@@ -196,12 +196,12 @@ std::vector<SweepCase> sweepCases()
                      "verification/damBreak",
                      "dam break surge front against Martin & Moyce (1952), 0.83 <= T <= 2.5",
                      "mean |front / measured - 1|",
-                     "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, maxCo 0.1, maxDeltaT 1e-3, "
+                     "p BiCGSTAB+Jacobi 1e-8, pCorr 1e-2, nCorr 3, maxCo 0.5, no maxDeltaT, "
                      "shifting",
                      {a / 15, a / 20, a / 30, a / 40},
                      {{control, "endTime", "0.22"}},
                      dpEdit,
-                     freeSurfaceSettings({maxCo("0.2"), maxCo("0.5")}),
+                     freeSurfaceSettings({maxCo("0.1"), maxCo("0.25")}),
                      [a](const TutorialCase& tutorial, scalar)
                      {
                          const auto error =

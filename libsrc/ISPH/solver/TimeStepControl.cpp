@@ -12,7 +12,7 @@ TimeStepControl::TimeStepControl(const Dictionary& dict, scalar deltaT, bool vis
       fixed_(deltaT), maxCo_(dict.getOrDefault<scalar>("maxCo", 0.1)),
       viscousNumber_(dict.getOrDefault<scalar>("viscousNumber", 0.1)),
       maxDeltaT_(dict.getOrDefault<scalar>("maxDeltaT", deltaT)),
-      maxLatticeNumber_(dict.getOrDefault<scalar>("maxLatticeNumber", 1.0))
+      maxLatticeNumber_(dict.getOrDefault<scalar>("maxLatticeNumber", 0.35))
 {
     if (!(maxCo_ > 0 && maxCo_ <= 1))
     {

@@ -7,8 +7,12 @@
 // (isphSchemes `viscosity implicit`, viscous/ImplicitViscosity.hpp) the viscous limit is
 // dropped. The pressure gradient's lattice term is a stiffness (sph/LatticeStiffness.hpp): its
 // stiffest shear mode oscillates at omega = sqrt(K_max P_max / rho) / dp, and the step keeps
-// omega dt <= maxLatticeNumber (1 by default; the predictor-corrector of the step is unstable
-// above sqrt(2) for such a mode: the dam break at a/200 with dt = 1e-3 s blew up at step 4).
+// omega dt <= maxLatticeNumber (the predictor-corrector of the step is unstable above sqrt(2)
+// for such a mode: the dam break at a/200 with dt = 1e-3 s blew up at step 4). The default,
+// 0.35, is from the hydrostatic tank at rest for 30 s (dp = 0.01 m, omega = 110 1/s): at omega
+// dt = 0.11, 0.22 and 0.33 its velocity noise decays or stays bounded, at 0.55 it grows from
+// 15 s and at 1.0 (the earlier default) the run blows up at 12 s; so with maxDeltaT lifted the
+// tank is stable whatever maxCo.
 // Without adjustTimeStep the step is controlDict's deltaT.
 
 #include "ISPH/dictionary/Dictionary.hpp"

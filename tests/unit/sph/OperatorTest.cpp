@@ -518,15 +518,15 @@ TEST(OperatorTimeStep, EachLimitActsInItsRegime)
         1e-4, false);
     EXPECT_EQ(implicit.deltaT(0, 0.02, 9.81, dp), 2e-3);
 
-    // The lattice limit omega dt <= maxLatticeNumber (1 by default): the stiffest shear mode
+    // The lattice limit omega dt <= maxLatticeNumber (0.35 by default): the stiffest shear mode
     // of the tutorials' kernel at the bottom of the dam break's column at a/200 (P/rho =
-    // 9.81 * 0.292 m^2/s^2, dp = 0.73 mm) is omega = 1.8e3 1/s, so dt = 5.5e-4 s < maxDeltaT.
+    // 9.81 * 0.292 m^2/s^2, dp = 0.73 mm) is omega = 1.8e3 1/s, so dt = 1.9e-4 s < maxDeltaT.
     const Discretisation discretisation(
         Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel"), 7.3e-4);
     const scalar omega =
         latticeFrequency(latticeStiffnessSummary(discretisation), 9.81 * 0.292, 7.3e-4);
     EXPECT_NEAR(omega, 1.8e3, 0.05e3);
-    EXPECT_NEAR(control.deltaT(0, 1e-6, 9.81, 7.3e-4, omega), 1 / omega, 1e-12 / omega);
+    EXPECT_NEAR(control.deltaT(0, 1e-6, 9.81, 7.3e-4, omega), 0.35 / omega, 1e-12 / omega);
     const TimeStepControl half(
         Dictionary::readString("maxCo 0.1; maxDeltaT 2e-3; maxLatticeNumber 0.5;",
                                "system/controlDict"),
