@@ -168,7 +168,8 @@ TEST(SolverVerification, DamBreakStableThroughImpact)
 // DISABLED: the computed front runs ahead of the measurements by more than 10% for
 // 1.04 <= T <= 1.28 (at most 11.0% at T = 1.16; 7-9.5% elsewhere); see the README. With
 // `pressureGradient consistent` (the default since): +10.3%, +11.2% and +11.1% at T = 1.04,
-// 1.16 and 1.28, within 10% elsewhere.
+// 1.16 and 1.28, within 10% elsewhere. With the tutorial at maxCo 0.5 (session 15): +10.0% and
+// +10.1% at T = 1.16 and 1.27, 7.3-9.3% elsewhere.
 TEST(SolverVerification, DISABLED_DamBreakSurgeFrontWithin10Percent)
 {
     TutorialCase tutorial("verification/damBreak");
