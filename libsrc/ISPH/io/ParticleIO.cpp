@@ -35,6 +35,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -174,11 +175,16 @@ vtkStandardNewMacro(CapturingOutputWindow);
 /// suite's one-line message. Its warnings are dropped (they do not fail a read). The objects of the
 /// read or write are watched (VTK prints nothing for an object with an observer of its errors), and
 /// VTK's output window is replaced while it lives for those that cannot be.
+/// The output window and the logger's verbosity are global to the process, so one VtkMessages
+/// lives at a time: the reads and writes of particle files are serialised. Two at once (the
+/// benchmarks read time folders from several threads) swapped the window under each other and
+/// could leave one whose VtkMessages was gone installed: speedVsError --jobs 2 died of heap
+/// corruption after 66 runs.
 class VtkMessages
 {
 public:
     VtkMessages()
-        : previous_(vtkOutputWindow::GetInstance()),
+        : lock_(globalsMutex()), previous_(vtkOutputWindow::GetInstance()),
           verbosity_(vtkLogger::GetCurrentVerbosityCutoff())
     {
         // VTK's logger prints the errors on stderr besides the output window.
@@ -245,6 +251,13 @@ private:
         return text;
     }
 
+    static std::recursive_mutex& globalsMutex()
+    {
+        static std::recursive_mutex mutex;
+        return mutex;
+    }
+
+    std::lock_guard<std::recursive_mutex> lock_; // first: held until the globals are restored
     vtkSmartPointer<vtkOutputWindow> previous_;
     vtkLogger::Verbosity verbosity_;
     vtkNew<CapturingOutputWindow> window_;

@@ -8,11 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 using namespace ISPH;
 namespace fs = std::filesystem;
@@ -226,6 +228,44 @@ TEST(ParticleIO, MissingOrCorruptFileIsAClearError)
     {
         EXPECT_NE(std::string(error.what()).find("bad.vtp"), std::string::npos);
     }
+    fs::remove_all(dir);
+}
+
+// Particle files read from two threads at once (the benchmarks evaluate their runs in
+// parallel): each read gives its own result, a good file its particles and a bad one its own
+// error, and VTK prints nothing. VTK's output window is global; two reads that both swapped
+// it had left a destroyed one installed (heap corruption in speedVsError --jobs 2).
+TEST(ParticleIO, ReadsFromTwoThreadsAtOnceEachGiveTheirOwnResult)
+{
+    const fs::path dir = freshDirectory("threads");
+    const std::string good = (dir / "good.vtp").string();
+    const std::string bad = (dir / "bad.vtp").string();
+    writeParticles(good, randomParticles(200), 0.5);
+    writeTextAtomically(bad, "this is not VTK");
+    ::testing::internal::CaptureStderr();
+    std::atomic<int> wrong{0};
+    const auto reader = [&](bool even)
+    {
+        for (int k = 0; k < 60; ++k)
+        {
+            const bool readGood = (k % 2 == 0) == even;
+            try
+            {
+                const ParticleSet particles = readParticles(readGood ? good : bad);
+                wrong += readGood && particles.size() == 200 ? 0 : 1;
+            }
+            catch (const FatalError& error)
+            {
+                const std::string text = error.what();
+                wrong += !readGood && text.find("bad.vtp") != std::string::npos ? 0 : 1;
+            }
+        }
+    };
+    std::thread first(reader, true), second(reader, false);
+    first.join();
+    second.join();
+    EXPECT_EQ(wrong.load(), 0);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
     fs::remove_all(dir);
 }
 
