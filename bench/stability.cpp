@@ -469,9 +469,9 @@ std::vector<StabilityCase> stabilityCases()
          {driftWithinTwice(1, "free-surface"), driftWithinTwice(2, "interface"),
           restingSpeed(1e-3 * std::sqrt(9.81 * 0.2)), mudLayerStays}},
         damBreak("damBreak3s",
-                 "the dam break (a/20, maxCo 0.1) to 3 s, through the impacts on the far wall "
-                 "and back on the first",
-                 {}),
+                 "the dam break (a/20, maxCo 0.1, maxDeltaT 1e-3) to 3 s, through the impacts on "
+                 "the far wall and back on the first",
+                 {{control, "maxCo", "0.1"}, {control, "maxDeltaT", "1e-3"}}),
         damBreak("damBreakMaxCo0.25", "the same with maxCo 0.25 (maxDeltaT lifted)",
                  {{control, "maxCo", "0.25"}, {control, "maxDeltaT", "1"}}),
         damBreak("damBreakMaxCo0.5", "the same with maxCo 0.5 (maxDeltaT lifted)",
