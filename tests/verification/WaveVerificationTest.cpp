@@ -240,8 +240,7 @@ TEST(WaveVerification, MassTransportTutorialBinsEveryMudParticle)
     TutorialCase tutorial("waveMud/massTransport");
     tutorial.set("system/blockParticlesDict", "dp", "0.025");
     tutorial.set("system/controlDict", "endTime", "3.3");
-    ASSERT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
-    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    ASSERT_NO_FATAL_FAILURE(runCase(tutorial));
     ASSERT_EQ(tutorial.run("massTransport", "-case '" + tutorial.path() +
                                                 "' -time 1.1:3.3 -xmin 0.5 -xmax 2.5 -dz 0.025"),
               0)

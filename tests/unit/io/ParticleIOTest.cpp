@@ -361,6 +361,45 @@ std::string lineAt(const std::string& text, std::size_t at)
         1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
+/// A particles.vtp of 20 random particles with appended raw data, in the fresh directory `name`.
+struct AppendedFile
+{
+    fs::path dir;
+    std::string path;
+    std::string bytes;
+};
+
+AppendedFile appendedFile(const std::string& name)
+{
+    AppendedFile file{freshDirectory(name), "", ""};
+    file.path = (file.dir / "particles.vtp").string();
+    writeParticles(file.path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
+    file.bytes = fileBytes(file.path);
+    return file;
+}
+
+/// Where the n-th (from 0) `offset="` at or after `from` is, and its value's [start, end).
+struct OffsetAttribute
+{
+    std::size_t at = std::string::npos, start = std::string::npos, end = std::string::npos;
+};
+
+OffsetAttribute offsetAttribute(const std::string& bytes, std::size_t from, int n = 0)
+{
+    OffsetAttribute offset;
+    offset.at = bytes.find("offset=\"", from);
+    for (int k = 0; k < n && offset.at != std::string::npos; ++k)
+    {
+        offset.at = bytes.find("offset=\"", offset.at + 1);
+    }
+    if (offset.at != std::string::npos)
+    {
+        offset.start = offset.at + std::string("offset=\"").size();
+        offset.end = bytes.find('"', offset.start);
+    }
+    return offset;
+}
+
 /// Writes `damaged` to `path` and expects readParticles to refuse it with a message holding
 /// `expected`, VTK silent.
 void expectRefused(const std::string& path, const std::string& damaged, const std::string& expected,
@@ -434,23 +473,18 @@ TEST_P(ParticleIOEncoding, UnknownElementInsideFieldDataIsRefusedNamingTheLine)
 // Int64 block and crashed (found by fuzzParticleFile). Refused, naming the file and the line.
 TEST(ParticleIO, AppendedArraySharingAnotherArraysDataIsRefusedNamingTheLine)
 {
-    const fs::path dir = freshDirectory("sharedOffset");
-    const std::string path = (dir / "particles.vtp").string();
-    writeParticles(path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
-    const std::string bytes = fileBytes(path);
+    const AppendedFile file = appendedFile("sharedOffset");
     // The second array's offset replaced by the first one's ("0"), padded to its length.
-    const std::size_t first = bytes.find("offset=\"");
-    const std::size_t second = bytes.find("offset=\"", first + 1);
-    ASSERT_NE(second, std::string::npos);
-    const std::size_t value = second + std::string("offset=\"").size();
-    const std::size_t close = bytes.find('"', value);
-    std::string damaged = bytes;
-    damaged.replace(value, close - value, "0" + std::string(close - value - 1, ' '));
-    expectRefused(path, damaged,
-                  path + ":" + lineAt(bytes, second) +
+    const OffsetAttribute second = offsetAttribute(file.bytes, 0, 1);
+    ASSERT_NE(second.at, std::string::npos);
+    std::string damaged = file.bytes;
+    damaged.replace(second.start, second.end - second.start,
+                    "0" + std::string(second.end - second.start - 1, ' '));
+    expectRefused(file.path, damaged,
+                  file.path + ":" + lineAt(file.bytes, second.at) +
                       ": truncated or corrupted: the appended data of array '",
                   "an array sharing another array's data");
-    fs::remove_all(dir);
+    fs::remove_all(file.dir);
 }
 
 // An appended array whose offset points into the middle of another array's block, where the
@@ -459,10 +493,9 @@ TEST(ParticleIO, AppendedArraySharingAnotherArraysDataIsRefusedNamingTheLine)
 // arrays.
 TEST(ParticleIO, AppendedOffsetIntoAnotherArraysBlockIsRefusedNamingBothArrays)
 {
-    const fs::path dir = freshDirectory("offsetInsideBlock");
-    const std::string path = (dir / "particles.vtp").string();
-    writeParticles(path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
-    const std::string bytes = fileBytes(path);
+    const AppendedFile file = appendedFile("offsetInsideBlock");
+    const std::string& bytes = file.bytes;
+    const std::string& path = file.path;
     ASSERT_NE(bytes.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
     const std::size_t headerSize =
         bytes.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
@@ -475,10 +508,8 @@ TEST(ParticleIO, AppendedOffsetIntoAnotherArraysBlockIsRefusedNamingBothArrays)
     };
     const auto offsetOf = [&](const std::string& name)
     {
-        const std::size_t element = bytes.find("Name=\"" + name + "\"");
-        const std::size_t value =
-            bytes.find("offset=\"", element) + std::string("offset=\"").size();
-        return std::make_pair(value, bytes.find('"', value));
+        const OffsetAttribute offset = offsetAttribute(bytes, bytes.find("Name=\"" + name + "\""));
+        return std::make_pair(offset.start, offset.end);
     };
     // TimeValue (one Float64) is read from inside the compressed data of p (20 Float64), where
     // the header of one compressed block of 8 bytes is written.
@@ -506,29 +537,22 @@ TEST(ParticleIO, AppendedOffsetIntoAnotherArraysBlockIsRefusedNamingBothArrays)
                       " bytes) overlap those of array 'TimeValue' (offset " +
                       std::to_string(inside) + ")",
                   "an offset into another array's block");
-    fs::remove_all(dir);
+    fs::remove_all(file.dir);
 }
 
 TEST(ParticleIO, AppendedOffsetThatIsNotAWholeNumberIsRefusedNamingTheLine)
 {
-    const fs::path dir = freshDirectory("offsetNotANumber");
-    const std::string path = (dir / "particles.vtp").string();
-    writeParticles(path, randomParticles(20), 0.5, {}, 0, ParticleFileEncoding::appendedRaw);
-    const std::string bytes = fileBytes(path);
+    const AppendedFile file = appendedFile("offsetNotANumber");
     // The third array's offset given a letter after its first digit, as the fuzzer's "1S0".
-    std::size_t at = bytes.find("offset=\"");
-    for (int k = 0; k < 2; ++k)
-    {
-        at = bytes.find("offset=\"", at + 1);
-    }
-    ASSERT_NE(at, std::string::npos);
-    const std::size_t value = at + std::string("offset=\"").size();
-    std::string damaged = bytes;
-    damaged[value + 1] = 'S';
-    expectRefused(path, damaged,
-                  path + ":" + lineAt(bytes, at) + ": truncated or corrupted: the offset \"",
+    const OffsetAttribute third = offsetAttribute(file.bytes, 0, 2);
+    ASSERT_NE(third.at, std::string::npos);
+    std::string damaged = file.bytes;
+    damaged[third.start + 1] = 'S';
+    expectRefused(file.path, damaged,
+                  file.path + ":" + lineAt(file.bytes, third.at) +
+                      ": truncated or corrupted: the offset \"",
                   "an offset that is not a whole number");
-    fs::remove_all(dir);
+    fs::remove_all(file.dir);
 }
 
 TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
