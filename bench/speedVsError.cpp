@@ -230,8 +230,8 @@ std::vector<SweepCase> sweepCases()
           {"shifting 4",
            {{solution, "corrections.shifting.coefficient", "4"},
             {solution, "corrections.shifting.maxShift", "0.1"}}},
-          {"pressureGradient symmetric",
-           {{"system/isphSchemes", "pressureGradient", "symmetric"}}}},
+          {"pressureGradient symmetric", {{"system/isphSchemes", "pressureGradient", "symmetric"}}},
+          {"wallPressure solved", {{"system/isphSchemes", "wallPressure", "solved"}}}},
          [](const TutorialCase& tutorial, scalar dp)
          {
              testing::StandingWaveGeometry geo;

@@ -6,12 +6,14 @@ target_link_libraries(ISPH PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen Boost::progra
 target_include_directories(ISPH PRIVATE ${HYPRE_INCLUDE_DIR})
 target_link_libraries(ISPH PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
 target_link_options(ISPH PRIVATE -Wl,--no-undefined)
-# The build's commit, for the log banner (read at configure time; "unknown" outside git).
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
-                OUTPUT_VARIABLE ISPH_BUILD OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ISPH_BUILD)
-    set(ISPH_BUILD unknown)
-endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ISPH/case/Arguments.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "ISPH_BUILD=\"${ISPH_BUILD}\"")
+# The build's commit, for the log banner: ISPH/BuildId.hpp, written at every build (not at
+# configure time, which would leave the id of the commit that configured the build).
+set(ISPH_BUILD_ID_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/ISPH/BuildId.hpp)
+add_custom_target(ISPHBuildId
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                          -DOUTPUT=${ISPH_BUILD_ID_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/BuildId.cmake
+                  BYPRODUCTS ${ISPH_BUILD_ID_HEADER}
+                  COMMENT "Build id (git describe)" VERBATIM)
+add_dependencies(ISPH ISPHBuildId)
+target_include_directories(ISPH PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 vtk_module_autoinit(TARGETS ISPH MODULES ${VTK_LIBRARIES})

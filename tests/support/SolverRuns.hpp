@@ -50,7 +50,15 @@ template <class Exact> scalar maxVelocityError(const ParticleSet& particles, Exa
 /// Largest difference of positions and velocities between two states, matched by id.
 inline std::pair<scalar, scalar> stateDifference(const ParticleSet& a, const ParticleSet& b)
 {
-    std::vector<std::size_t> ofId(a.size());
+    std::int64_t largestId = -1; // ids need not be dense: excluded particles leave gaps
+    for (const auto* set : {&a, &b})
+    {
+        for (const auto id : set->id)
+        {
+            largestId = std::max<std::int64_t>(largestId, id);
+        }
+    }
+    std::vector<std::size_t> ofId(static_cast<std::size_t>(largestId + 1));
     for (std::size_t i = 0; i < b.size(); ++i)
     {
         ofId[static_cast<std::size_t>(b.id[i])] = i;

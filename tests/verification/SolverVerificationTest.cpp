@@ -249,11 +249,119 @@ TEST(SolverVerification, BlowUpStopsWithADiagnosis)
     const std::string log = tutorial.log("ispHMudFoam");
     EXPECT_NE(log.find("the run blew up at time"), std::string::npos) << log;
     EXPECT_NE(log.find("fluid particle"), std::string::npos) << log;
+    // The particles it throws out move far more than dp per step: a blow-up, not excluded.
+    EXPECT_EQ(log.find("Excluded"), std::string::npos) << log;
     for (const auto& folder : tutorial.times())
     {
         EXPECT_NO_THROW(readTime(tutorial, folder.name)) << folder.name;
     }
     EXPECT_LT(tutorial.times().back().value, 1.5);
+}
+
+/// The hydrostatic tank to 0.2 s with its topmost fluid particle near mid-tank thrown upwards
+/// at 6 m/s from z = 0.195 m: it leaves the free surface and then the domain (top at
+/// 0.615 m) after about 0.08 s. Returns that particle's id.
+std::int64_t throwOneParticleOut(TutorialCase& tutorial)
+{
+    tutorial.set("system/controlDict", "endTime", "0.2");
+    tutorial.set("system/controlDict", "writeInterval", "0.01");
+    EXPECT_EQ(tutorial.run("blockParticles"), 0) << tutorial.log("blockParticles");
+    ParticleSet set = readParticles(tutorial.path("0/particles.vtp"));
+    std::size_t top = set.size();
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+        if (set.kind[i] == ParticleKind::fluid && std::abs(set.x[i] - 0.2) < 0.01 &&
+            (top == set.size() || set.z[i] > set.z[top]))
+        {
+            top = i;
+        }
+    }
+    EXPECT_LT(top, set.size());
+    set.w[top] = 6.0;
+    writeParticles(tutorial.path("0/particles.vtp"), set, 0.0);
+    return set.id[top];
+}
+
+/// The total fluid mass of a time folder (kg/m).
+scalar fluidMass(const ParticleSet& particles)
+{
+    scalar mass = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        mass += particles.kind[i] == ParticleKind::fluid ? particles.mass[i] : 0.0;
+    }
+    return mass;
+}
+
+// A fluid particle thrown out of the domain is excluded, as DualSPHysics does: the log names
+// it once, the run goes on to endTime, every later time folder holds the other particles
+// (their mass exactly the start's less its mass), and the run summary counts it. A restart
+// from a step before or after the exclusion reproduces the uninterrupted run to the bit.
+TEST(SolverVerification, ParticleLeavingTheDomainIsExcludedAndTheRunGoesOn)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    const std::int64_t thrown = throwOneParticleOut(tutorial);
+    ASSERT_EQ(tutorial.run("ispHMudFoam"), 0) << tutorial.log("ispHMudFoam");
+    // The first time folder the solver writes, before the exclusion (its masses are the
+    // solver's, m = rho / sigma0, where blockParticles writes rho dp^2).
+    const ParticleSet start = readTime(tutorial, "0.01");
+    const std::string log = tutorial.log("ispHMudFoam");
+    const std::string named = "Excluded fluid particle " + std::to_string(thrown) + " ";
+    const auto at = log.find(named);
+    ASSERT_NE(at, std::string::npos) << log;
+    EXPECT_EQ(log.find("Excluded fluid particle", at + 1), std::string::npos) << log;
+    EXPECT_NE(log.find("it left the domain (constant/domain)", at), std::string::npos) << log;
+    EXPECT_EQ(summaryValue(log, "excluded particles"), 1) << log;
+    const auto stepAt = log.find("(step ", at);
+    ASSERT_NE(stepAt, std::string::npos);
+    const int excludedAfterStep = std::atoi(log.c_str() + stepAt + 6);
+    scalar thrownMass = 0;
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        thrownMass += start.id[i] == thrown ? start.mass[i] : 0.0;
+    }
+    const ParticleSet end = readTime(tutorial, "0.2");
+    EXPECT_EQ(end.size(), start.size() - 1);
+    EXPECT_EQ(std::count(end.id.begin(), end.id.end(), thrown), 0);
+    EXPECT_NEAR(fluidMass(end), fluidMass(start) - thrownMass, 1e-12 * fluidMass(start));
+    const auto massAt = log.find("excluded particles   = 1 (");
+    ASSERT_NE(massAt, std::string::npos) << log;
+    EXPECT_NEAR(std::atof(log.c_str() + massAt + 26), thrownMass, 1e-5 * thrownMass) << log;
+    for (const int stopStep : {excludedAfterStep - 1, excludedAfterStep + 3})
+    {
+        TutorialCase interrupted("verification/hydrostaticTank");
+        throwOneParticleOut(interrupted);
+        ASSERT_EQ(interrupted.run("ispHMudFoam", "-case '" + interrupted.path() + "' -steps " +
+                                                     std::to_string(stopStep)),
+                  0)
+            << interrupted.log("ispHMudFoam");
+        ASSERT_EQ(interrupted.run("ispHMudFoam"), 0) << interrupted.log("ispHMudFoam");
+        const ParticleSet restarted = readTime(interrupted, "0.2");
+        ASSERT_EQ(restarted.size(), end.size()) << "stopped after step " << stopStep;
+        const auto [position, velocity] = ISPH::testing::stateDifference(end, restarted);
+        EXPECT_EQ(position, 0) << "stopped after step " << stopStep;
+        EXPECT_EQ(velocity, 0) << "stopped after step " << stopStep;
+    }
+}
+
+// With `particlesOutsideDomain stop` the same particle ends the run: a non-zero exit, the
+// diagnosis naming it, and the time folders written before it readable.
+TEST(SolverVerification, ParticleLeavingTheDomainStopsTheRunWhenAskedTo)
+{
+    TutorialCase tutorial("verification/hydrostaticTank");
+    tutorial.add("system/controlDict", "particlesOutsideDomain", "stop");
+    const std::int64_t thrown = throwOneParticleOut(tutorial);
+    EXPECT_EQ(tutorial.run("ispHMudFoam"), 1);
+    const std::string log = tutorial.log("ispHMudFoam");
+    EXPECT_NE(log.find("fluid particle " + std::to_string(thrown) + " of phase 'water'"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("left the domain (constant/domain)"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Excluded"), std::string::npos) << log;
+    for (const auto& folder : tutorial.times())
+    {
+        EXPECT_NO_THROW(readTime(tutorial, folder.name)) << folder.name;
+    }
 }
 
 // What a user sees: progress lines (simulated time, dt, PPE iterations and residual, % done,

@@ -32,17 +32,22 @@ GaugeRecords readSurfaceElevation(const std::string& path)
         }
         if (line[0] == '#')
         {
-            for (std::size_t at = line.find("eta(x="); at != std::string::npos;
-                 at = line.find("eta(x=", at + 1))
+            // The gauge columns, "z(x=0.5) [m]"; older files call the same height
+            // "eta(x=0.5) [m]".
+            for (const std::string label : {"  z(x=", "  eta(x="})
             {
-                records.x.push_back(std::stod(line.substr(at + 6)));
-                header = true;
+                for (std::size_t at = line.find(label); at != std::string::npos;
+                     at = line.find(label, at + 1))
+                {
+                    records.x.push_back(std::stod(line.substr(at + label.size())));
+                    header = true;
+                }
             }
             continue;
         }
         if (!header)
         {
-            throw FatalError(path + ": no '# time [s]  eta(x=...) [m]' header before line " +
+            throw FatalError(path + ": no '# time [s]  z(x=...) [m]' header before line " +
                              std::to_string(lineNumber));
         }
         std::istringstream row(line);
@@ -67,7 +72,7 @@ GaugeRecords readSurfaceElevation(const std::string& path)
     }
     if (!header)
     {
-        throw FatalError(path + ": no gauge header '# time [s]  eta(x=...) [m]'");
+        throw FatalError(path + ": no gauge header '# time [s]  z(x=...) [m]'");
     }
     records.eta.resize(records.x.size());
     return records;

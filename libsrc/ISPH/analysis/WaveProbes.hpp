@@ -2,7 +2,7 @@
 // Wave heights at gauges and the spatial damping k_i: what the waveProbes post-processor computes
 // from the surfaceElevation function object's
 // postProcessing/<name>/<startTime>/surfaceElevation.dat
-// ("# time [s]  eta(x=0.5) [m]  ..." header, then one row per execution).
+// ("# time [s]  z(x=0.5) [m]  ..." header, then one row per execution).
 //
 // - Zero-crossing height: the mean over the whole waves in the window (between successive
 //   up-crossings of the window's mean level) of crest minus trough.

@@ -350,7 +350,7 @@ WaveProbesResult runWaveProbes(const WaveProbesOptions& options)
             << ", start-time folders joined\n# time [s]";
     for (const scalar xg : r.records.x)
     {
-        etaText << "  eta(x=" << xg << ") [m]";
+        etaText << "  z(x=" << xg << ") [m]";
     }
     etaText << '\n';
     for (std::size_t i = 0; i < r.records.time.size(); ++i)

@@ -1,4 +1,5 @@
 #include "ISPH/case/Arguments.hpp"
+#include "ISPH/BuildId.hpp"
 
 #include <chrono>
 #include <cstdlib>

@@ -73,7 +73,7 @@ void RunReport::step(scalar time, scalar dt, int ppeIterations, scalar ppeResidu
     out_ << line << std::endl;
 }
 
-void RunReport::summary(std::size_t particles) const
+void RunReport::summary(std::size_t particles, std::size_t excluded, double excludedMass) const
 {
     const double wall = wallSeconds();
     char line[256];
@@ -82,6 +82,13 @@ void RunReport::summary(std::size_t particles) const
                   "    particles            = %zu\n    steps                = %ld\n", particles,
                   steps_);
     out_ << line;
+    if (excluded > 0)
+    {
+        std::snprintf(line, sizeof line,
+                      "    excluded particles   = %zu (%.6g kg/m; they left the domain)\n",
+                      excluded, excludedMass);
+        out_ << line;
+    }
     std::snprintf(line, sizeof line, "    wall time            = %.3f s (%.3f ms per step)\n", wall,
                   steps_ ? 1e3 * wall / steps_ : 0.0);
     out_ << line;

@@ -53,7 +53,10 @@ public:
     void step(scalar time, scalar dt, int ppeIterations, scalar ppeResidual, std::size_t particles,
               std::size_t surfaceParticles);
 
-    void summary(std::size_t particles) const;
+    /// The run summary: particles, steps, wall time, PPE iterations, particle-steps per second,
+    /// the stage table; with `excluded` > 0 the count and mass (kg/m) of the fluid particles
+    /// that left the domain.
+    void summary(std::size_t particles, std::size_t excluded = 0, double excludedMass = 0) const;
 
     long steps() const { return steps_; }
     double wallSeconds() const;

@@ -25,7 +25,8 @@ SurfaceElevation::SurfaceElevation(const FunctionObjectSetup& setup)
     std::string columns = "time [s]";
     for (const scalar x : gauges_)
     {
-        columns += "  eta(x=" + formatScalar(x) + ") [m]";
+        columns +=
+            "  z(x=" + formatScalar(x) + ") [m]"; // the height itself, not z less still water
     }
     file_ = &openFile("surfaceElevation.dat",
                       {"surfaceElevation: height z of the free surface at each gauge", columns});

@@ -81,7 +81,7 @@ namespace
 template <class T>
 void permute(std::vector<T>& array, const std::vector<std::size_t>& order, std::vector<T>& scratch)
 {
-    scratch.resize(array.size());
+    scratch.resize(order.size());
     for (std::size_t i = 0; i < order.size(); ++i)
     {
         scratch[i] = array[order[i]];

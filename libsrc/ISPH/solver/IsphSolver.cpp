@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -81,7 +82,7 @@ const char* invalidState(const ParticleSet& particles, const Domain& domain, std
 void reorderArray(const std::vector<std::size_t>& order, std::vector<scalar>& array,
                   std::vector<scalar>& buffer)
 {
-    buffer.resize(array.size());
+    buffer.resize(order.size());
     for (std::size_t i = 0; i < order.size(); ++i)
     {
         buffer[i] = array[order[i]];
@@ -206,6 +207,10 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     pressureGradient_.consistent =
         schemes_.getWordOrDefault("pressureGradient", {"symmetric", "consistent"}, "consistent") ==
         "consistent";
+    // controlDict: what a fluid particle that leaves the domain does (excludeParticlesOutside-
+    // Domain).
+    excludeOutside_ = runCase.controlDict().getWordOrDefault(
+                          "particlesOutsideDomain", {"exclude", "stop"}, "exclude") == "exclude";
     // Where the projection sees the particles. The paper's r* = r^n + dt u* (endOfStep) puts
     // the free surface, and with it the restoring pressure of a wave, a whole step ahead of
     // the velocity it corrects: for a mode of frequency w the step then multiplies its
@@ -686,6 +691,7 @@ void IsphSolver::step(scalar dt)
     models_->constrainPositions(context);
     time_ += dt;
     ++stepIndex_;
+    excludeParticlesOutsideDomain(dt);
     checkState();
     report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
 }
@@ -728,6 +734,66 @@ void IsphSolver::completeStartFile() const
     }
 }
 
+void IsphSolver::excludeParticlesOutsideDomain(scalar dt)
+{
+    // As DualSPHysics excludes its particles out of the domain: a fluid particle thrown out
+    // of constant/domain's box (a splash over a wall, a jet through the open top) leaves the
+    // run, named in the log, and the others go on; the run summary counts them and their
+    // mass. A particle that moved more than dp in its last step left by a blow-up, not a
+    // splash (eq. 11 keeps every particle to maxCo dp per step), and ends the run as do a
+    // boundary particle outside, a value that is not a number (checkState) and any particle
+    // outside with `particlesOutsideDomain stop`.
+    const std::size_t n = particles_.size();
+    const scalar largestStep2 = domain_.dp * domain_.dp / (dt * dt);
+    const auto leaves = [&](std::size_t i)
+    {
+        return particles_.kind[i] == ParticleKind::fluid &&
+               particles_.u[i] * particles_.u[i] + particles_.w[i] * particles_.w[i] <=
+                   largestStep2 &&
+               invalidState(particles_, domain_, i) == outsideDomain;
+    };
+    std::size_t first = 0;
+    while (first < n && !leaves(first))
+    {
+        ++first;
+    }
+    if (!excludeOutside_ || first == n)
+    {
+        return;
+    }
+    std::vector<std::size_t> kept(first);
+    std::iota(kept.begin(), kept.end(), std::size_t{0});
+    for (std::size_t i = first; i < n; ++i)
+    {
+        if (!leaves(i))
+        {
+            kept.push_back(i);
+            continue;
+        }
+        ++excludedParticles_;
+        excludedMass_ += particles_.mass[i];
+        log_ << "Excluded fluid particle " << particles_.id[i] << " of phase '"
+             << phases_[particles_.phase[i]].name << "' at time " << time_ << " (step "
+             << stepIndex_ << "): it left the domain (constant/domain) at (" << particles_.x[i]
+             << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
+             << particles_.w[i] << ")\n";
+    }
+    if (particles_.count(ParticleKind::fluid) == n - kept.size())
+    {
+        throw FatalError("every fluid particle has left the domain (constant/domain) by time " +
+                         formatScalar(time_));
+    }
+    particles_.reorder(kept);
+    if (viscousStep_)
+    {
+        reorderArray(kept, scratch_.pressureAx, scratch_.ax);
+        reorderArray(kept, scratch_.pressureAz, scratch_.ax);
+    }
+    scratch_.resize(kept.size());
+    fields_.resize(kept.size());
+    setViscosity();
+}
+
 void IsphSolver::checkState() const
 {
     const std::size_t n = particles_.size();
@@ -744,8 +810,11 @@ void IsphSolver::checkState() const
                 << " of phase '" << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i]
                 << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
                 << particles_.w[i] << ") and pressure " << particles_.p[i] << " "
-                << (invalid == outsideDomain ? "left the domain (constant/domain)"
-                                             : "is not a number")
+                << (invalid != outsideDomain ? "is not a number"
+                    : excludeOutside_ && particles_.kind[i] == ParticleKind::fluid
+                        ? "left the domain (constant/domain), moving more than dp in its last "
+                          "step"
+                        : "left the domain (constant/domain)")
                 << "; last PPE solve: " << lastIterations_ << " iterations, residual "
                 << lastResidual_
                 << ". The time folders written so far are intact; lower maxCo or dp, or switch on "
@@ -841,7 +910,7 @@ void IsphSolver::run(long stepLimit)
     }
     std::signal(SIGINT, previousInt);
     std::signal(SIGTERM, previousTerm);
-    report_.summary(particles_.size());
+    report_.summary(particles_.size(), excludedParticles_, excludedMass_);
 }
 
 } // namespace ISPH

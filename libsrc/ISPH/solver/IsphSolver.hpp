@@ -76,6 +76,10 @@ private:
     /// state only), so that every time folder carries the same arrays; the particle state in
     /// it is left as it was. A file that cannot be rewritten only gives a warning.
     void completeStartFile() const;
+    /// Takes the fluid particles that have left the domain in a step of `dt` out of the run
+    /// (DualSPHysics' excluded particles), unless they moved more than dp in it (a blow-up)
+    /// or with `particlesOutsideDomain stop` (controlDict).
+    void excludeParticlesOutsideDomain(scalar dt);
     void checkState() const;
     void setViscosity();
     void updateNeighbours();
@@ -108,6 +112,9 @@ private:
     // isphSchemes `intermediatePositions`: the predictor moves the particles to
     // r* = r^n + intermediateStepFraction_ dt u* (1: endOfStep, the paper; 0.5: midStep).
     scalar intermediateStepFraction_ = 1;
+    bool excludeOutside_ = true;        // controlDict `particlesOutsideDomain exclude`
+    std::size_t excludedParticles_ = 0; // by this run (not counting a run it restarts)
+    scalar excludedMass_ = 0;           // kg/m
     TimeStepControl timeStep_;
     RunReport report_;
     Stages stages_;

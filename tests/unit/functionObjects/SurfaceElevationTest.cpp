@@ -89,7 +89,7 @@ TEST(SurfaceElevation, ReadsFlatAndSlopingSurfaces)
     std::getline(in, header);
     std::getline(in, columns);
     std::getline(in, line);
-    EXPECT_NE(columns.find("eta(x=0.5) [m]"), std::string::npos) << columns;
+    EXPECT_NE(columns.find("z(x=0.5) [m]"), std::string::npos) << columns;
     EXPECT_EQ(line.substr(0, 4), "0.5 ");
 }
 

@@ -48,7 +48,7 @@ xs, rows = None, []
 for path in files:
     for line in open(path):
         if line.startswith("# time"):
-            xs = [float(v) for v in re.findall(r"eta\(x=([-+0-9.eE]+)\)", line)]
+            xs = [float(v) for v in re.findall(r"\b(?:z|eta)\(x=([-+0-9.eE]+)\)", line)]
         elif not line.startswith("#") and line.strip():
             row = [float(v) for v in line.split()]
             if not rows or row[0] > rows[-1][0]:
