@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -401,14 +402,14 @@ struct StandingWaveRun
 /// `schemes`: isphSchemes keywords and values added to the tutorial's (none: the defaults).
 StandingWaveRun
 runStandingWave(scalar endTime, const std::string& name = "verification/standingWave",
-                ISPH::testing::StandingWaveGeometry geo = {}, // L 2, h 0.5, dp 0.02
-                const std::vector<std::pair<std::string, std::string>>& schemes = {})
+                ISPH::testing::StandingWaveGeometry geo = {},              // L 2, h 0.5, dp 0.02
+                const std::vector<std::array<std::string, 3>>& edits = {}) // file, entry, value
 {
     TutorialCase tutorial(name);
     tutorial.set("system/blockParticlesDict", "dp", formatScalar(geo.dp));
-    for (const auto& [keyword, value] : schemes)
+    for (const auto& [file, entry, value] : edits)
     {
-        tutorial.add("system/isphSchemes", keyword, value);
+        tutorial.add(file, entry, value);
     }
     tutorial.set("system/controlDict", "endTime", std::to_string(endTime));
     tutorial.set("system/controlDict", "writeInterval", "0.04");
@@ -469,14 +470,34 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSo
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_NEAR(coarse.fit.period(), coarse.theoryPeriod, 0.02 * coarse.theoryPeriod);
     EXPECT_LT(coarse.noiseFloor, 0.08);
-    const StandingWaveRun solvedWalls =
-        runStandingWave(3, "verification/periodicWave", geo, {{"wallPressure", "solved"}});
+    const StandingWaveRun solvedWalls = runStandingWave(
+        3, "verification/periodicWave", geo, {{"system/isphSchemes", "wallPressure", "solved"}});
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_GE(solvedWalls.fit.keptPerPeriod(), 0.94);
     geo.dp = 0.01;
     const StandingWaveRun fine = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_LT(1 - fine.fit.keptPerPeriod(), 0.8 * (1 - coarse.fit.keptPerPeriod()));
+}
+
+// Most of the periodicWave tutorial's loss is eq. 12's sweeps: over 0-2.7 s its mechanical
+// energy falls by 1.09 J/m, 0.63 of it in the sweeps (each one removes energy with the
+// divergence it does not remove: in the first step its RMS rises from 0.018 1/s after the
+// projection to 0.030 after two sweeps). Without them (nCorrectors 0) the closed
+// standing-wave tank compacts and breaks up within 8 s; a density-invariant source
+// (`densityInvariance 0.01`) holds it (h/25, 0-8 s: 0.919 kept per period against the
+// sweeps' 0.933). On the periodicWave at dp = h/10 over 3 s, nCorrectors 0 with
+// densityInvariance 0.01 must keep at least 0.95 per period (measured 0.959, against 0.878
+// with the tutorial's three sweeps) and the period within 2.5% (measured -1.72%).
+TEST(SolverVerification, PeriodicWaveWithDensityInvarianceInPlaceOfTheSweepsDampsLess)
+{
+    const StandingWaveRun run =
+        runStandingWave(3, "verification/periodicWave", periodicWaveGeometry(),
+                        {{"system/isphSolution", "incompressibility.nCorrectors", "0"},
+                         {"system/isphSolution", "incompressibility.densityInvariance", "0.01"}});
+    ASSERT_FALSE(HasFatalFailure());
+    EXPECT_GE(run.fit.keptPerPeriod(), 0.95);
+    EXPECT_NEAR(run.fit.period(), run.theoryPeriod, 0.025 * run.theoryPeriod);
 }
 
 // Where the projection sees the particles (isphSchemes `intermediatePositions`). With the
@@ -491,8 +512,9 @@ TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
     const ISPH::testing::StandingWaveGeometry geo = periodicWaveGeometry();
     const StandingWaveRun midStep = runStandingWave(3, "verification/periodicWave", geo);
     ASSERT_FALSE(HasFatalFailure());
-    const StandingWaveRun endOfStep = runStandingWave(3, "verification/periodicWave", geo,
-                                                      {{"intermediatePositions", "endOfStep"}});
+    const StandingWaveRun endOfStep =
+        runStandingWave(3, "verification/periodicWave", geo,
+                        {{"system/isphSchemes", "intermediatePositions", "endOfStep"}});
     ASSERT_FALSE(HasFatalFailure());
     const scalar omega = 2 * M_PI / midStep.theoryPeriod;
     const scalar predicted = M_PI * omega * 1e-3 / 2;

@@ -289,8 +289,11 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
 
 void PressurePoissonEquation::setSource(const NeighbourList& list, const ParticleSet& particles,
                                         const ParticleFields& fields, const std::vector<scalar>& u,
-                                        const std::vector<scalar>& w, scalar dt, vector g)
+                                        const std::vector<scalar>& w, scalar dt, vector g,
+                                        const DensityInvariance* density)
 {
+    const scalar relaxation = density ? density->relaxation : 0.0;
+    const scalar sigma0 = density ? density->sigma0 : 1.0;
     rhs_.resize(rows_);
     scalar sumSquares = 0;
     scalar sum = 0;
@@ -367,8 +370,10 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
             const scalar ixx = mzz / det, ixz = -mxz / det, izx = -mzx / det, izz = mxx / det;
             divergence = dudx * ixx + dudz * izx + dwdx * ixz + dwdz * izz;
         }
-        // Eq. 10 is eq. 9 divided by sigma_i: the row holds div(u)_i / sigma_i.
-        rhs_[row] = -divergence / (dt * fields.sigma[i]) - neumann;
+        // Eq. 10 is eq. 9 divided by sigma_i: the row holds div(u)_i / sigma_i, less the
+        // divergence that density invariance asks for.
+        const scalar target = relaxation * (fields.sigma[i] - sigma0) / (sigma0 * dt);
+        rhs_[row] = -(divergence - target) / (dt * fields.sigma[i]) - neumann;
         sumSquares += divergence * divergence;
         sum += rhs_[row];
     }

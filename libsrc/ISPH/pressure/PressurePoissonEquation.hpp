@@ -61,6 +61,16 @@ enum class WallPressure
     pairwise
 };
 
+/// The density-invariance part of the projection's source (beyond the paper; Asai et al.
+/// 2012's relaxed form): the projection asks for div u^{n+1} = relaxation (sigma - sigma0) /
+/// (sigma0 dt) instead of 0, so that a region compacted by the discrete projection's drift
+/// (sigma > sigma0) expands back over about 1/relaxation steps.
+struct DensityInvariance
+{
+    scalar relaxation = 0; // isphSolution `incompressibility { densityInvariance }`
+    scalar sigma0 = 0;     // the number density of the full lattice
+};
+
 class PressurePoissonEquation
 {
 public:
@@ -77,10 +87,12 @@ public:
                   const ParticleFields& fields, const FreeSurface* freeSurface);
 
     /// Right-hand side for the velocities (u, w) being projected; `g` is the body force of
-    /// the hydrostatic wall term (the zero vector for a pressure increment).
+    /// the hydrostatic wall term (the zero vector for a pressure increment). With `density`
+    /// (the projection, not the sweeps) the fluid rows ask for its divergence instead of 0.
     void setSource(const NeighbourList& list, const ParticleSet& particles,
                    const ParticleFields& fields, const std::vector<scalar>& u,
-                   const std::vector<scalar>& w, scalar dt, vector g);
+                   const std::vector<scalar>& w, scalar dt, vector g,
+                   const DensityInvariance* density = nullptr);
 
     /// Solves with the `p` solver, starting from `pressure` (warm start) and writing the
     /// solution back into it for the unknown particles; free-surface particles get 0, and so

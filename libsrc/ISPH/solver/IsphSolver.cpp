@@ -236,6 +236,14 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
                            std::to_string(phases_.size()) + ": use HuAdams");
     }
     interfaceColour_ = modifiedInterface && phases_.size() == 2;
+    densityInvariance_.relaxation =
+        incompressibility.getOrDefault<scalar>("densityInvariance", 0.0);
+    densityInvariance_.sigma0 = discretisation_.sigma0();
+    if (!(densityInvariance_.relaxation >= 0 && densityInvariance_.relaxation <= 1))
+    {
+        incompressibility.error("densityInvariance",
+                                "the relaxation of the number density must lie in [0, 1] (0: off)");
+    }
     nCorrectors_ = incompressibility.getOrDefault<int>("nCorrectors", 1);
     correctionTolerance_ = incompressibility.getOrDefault<scalar>("tolerance", 0.0);
     if (nCorrectors_ < 0 || nCorrectors_ > 20)
@@ -357,7 +365,11 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
          << "Kernel: " << discretisation_.kernel().type()
          << ", h = " << discretisation_.kernel().h() << " m\n"
          << "Pressure solver: " << ppe_->solver().method()
-         << ", incompressibility correctors: " << nCorrectors_ << "\n"
+         << ", incompressibility correctors: " << nCorrectors_
+         << (densityInvariance_.relaxation > 0
+                 ? ", density invariance " + formatScalar(densityInvariance_.relaxation)
+                 : std::string())
+         << "\n"
          << "Free surface " << (freeSurface_ ? "on (" + surfaceFilter_->summary() + ")" : "off")
          << ", viscosity " << (viscous_ ? "on" : "off")
          << (viscous_ ? (viscousStep_ ? " (implicit, " + viscousStep_->solver().method() + ")"
@@ -524,7 +536,8 @@ void IsphSolver::projection(scalar dt)
     {
         auto timer = report_.time(stages_.ppeAssembly);
         ppe_->assemble(*neighbours_, particles_, fields_, freeSurface_ ? &*freeSurface_ : nullptr);
-        ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt, g_);
+        ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt, g_,
+                        densityInvariance_.relaxation > 0 ? &densityInvariance_ : nullptr);
     }
     const bool clamp = freeSurface_ && freeSurface_->clampNegativePressure();
     LinearSolver::SolveResult result;

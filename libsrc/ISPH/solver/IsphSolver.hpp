@@ -112,9 +112,10 @@ private:
     // isphSchemes `intermediatePositions`: the predictor moves the particles to
     // r* = r^n + intermediateStepFraction_ dt u* (1: endOfStep, the paper; 0.5: midStep).
     scalar intermediateStepFraction_ = 1;
-    bool excludeOutside_ = true;        // controlDict `particlesOutsideDomain exclude`
-    std::size_t excludedParticles_ = 0; // by this run (not counting a run it restarts)
-    scalar excludedMass_ = 0;           // kg/m
+    DensityInvariance densityInvariance_; // isphSolution `incompressibility { densityInvariance }`
+    bool excludeOutside_ = true;          // controlDict `particlesOutsideDomain exclude`
+    std::size_t excludedParticles_ = 0;   // by this run (not counting a run it restarts)
+    scalar excludedMass_ = 0;             // kg/m
     TimeStepControl timeStep_;
     RunReport report_;
     Stages stages_;

@@ -86,6 +86,11 @@ struct Scene
     Neighbourhood around;
 };
 
+/// A periodic box of water, 0.2 m square at dp = 0.01 m (no walls, no surface).
+const char* const periodicWaterBox =
+    "dp 0.01; domain { min (0 0); max (0.2 0.2); periodic (x z); }"
+    "fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }";
+
 } // namespace
 
 // Residual of the hydrostatic pressure rho g (z_s - z) (z_s: the free-surface row, where P = 0)
@@ -247,9 +252,7 @@ TEST(PressurePoissonEquation, CorrectionSolverFromPCorr)
 // BiCGSTAB's on the singular system.
 TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
 {
-    Scene scene("dp 0.01; domain { min (0 0); max (0.2 0.2); periodic (x z); }"
-                "fluid { water { type box; min (0 0); max (0.2 0.2); phase water; } }",
-                vector{});
+    Scene scene(periodicWaterBox, vector{});
     ParticleSet& particles = scene.particles;
     Neighbourhood& around = scene.around;
     NeighbourList& list = around.list;
@@ -284,6 +287,76 @@ TEST(PressurePoissonEquation, PeriodicBoxGivesTheSamePressureWithBoomerAMG)
     EXPECT_GT(largest, 1.0); // Pa: a real pressure field, not zeros
     EXPECT_LT(difference, 1e-8 * largest);
     EXPECT_NEAR(mean, 0.0, 1e-10 * largest);
+}
+
+// Density invariance (isphSolution `incompressibility { densityInvariance }`): water at rest
+// in a periodic box whose particles are bunched into bands (x + 0.1 dp sin kx, sigma up to
+// about 3% off sigma0). Every row's source is relaxation (sigma - sigma0) / (sigma0 dt) over
+// dt sigma (less the mean: the periodic system has no Dirichlet row), and none without it; the
+// solved pressure is highest where the particles are bunched, so that its gradient pushes them
+// apart.
+TEST(PressurePoissonEquation, DensityInvarianceAsksBunchedParticlesToSpreadOut)
+{
+    Scene scene(periodicWaterBox, vector{});
+    ParticleSet& particles = scene.particles;
+    Neighbourhood& around = scene.around;
+    const scalar k = 2 * pi / 0.2, dt = 1e-3, relaxation = 0.01;
+    const scalar sigma0 = around.discretisation.sigma0();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        particles.x[i] += 0.1 * 0.01 * std::sin(k * particles.x[i]);
+        particles.u[i] = particles.w[i] = 0;
+        around.fields.mu[i] = 1e-3;
+    }
+    around.list.build(particles);
+    computeNumberDensity(around.list, around.discretisation.table(), sigma0, particles,
+                         around.fields.sigma);
+    const std::vector<scalar>& sigma = around.fields.sigma;
+    const auto [least, most] = std::minmax_element(sigma.begin(), sigma.end());
+    EXPECT_LT(*least, 0.98 * sigma0);
+    EXPECT_GT(*most, 1.02 * sigma0);
+
+    PressurePoissonEquation ppe(
+        Dictionary::readString("p { solver BiCGSTAB; tolerance 1e-12; maxIter 5000; }", "solvers"));
+    ppe.assemble(around.list, particles, around.fields, nullptr);
+    ppe.setSource(around.list, particles, around.fields, particles.u, particles.w, dt, vector{});
+    EXPECT_LT(ppe.rhs().cwiseAbs().maxCoeff(), 1e-9); // at rest: nothing to project
+    const DensityInvariance density{relaxation, sigma0};
+    ppe.setSource(around.list, particles, around.fields, particles.u, particles.w, dt, vector{},
+                  &density);
+    std::vector<scalar> expected(particles.size());
+    scalar mean = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        expected[i] = relaxation * (sigma[i] - sigma0) / (sigma0 * dt) / (dt * sigma[i]);
+        mean += expected[i] / particles.size();
+    }
+    scalar largest = 0, worst = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        largest = std::max(largest, std::abs(expected[i] - mean));
+        worst = std::max(worst, std::abs(ppe.rhs()[ppe.rowOf()[i]] - (expected[i] - mean)));
+    }
+    EXPECT_GT(largest, 0.01); // (sigma - sigma0) / sigma0 = 3% over dt^2 sigma0, times 0.01
+    EXPECT_LT(worst, 1e-10 * largest);
+
+    std::vector<scalar> pressure(particles.size(), 0.0);
+    ASSERT_TRUE(ppe.solve(pressure).converged);
+    EXPECT_GT(pressure[most - sigma.begin()], pressure[least - sigma.begin()]);
+    scalar meanP = 0, meanSigma = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        meanP += pressure[i] / particles.size();
+        meanSigma += sigma[i] / particles.size();
+    }
+    scalar covariance = 0, spreadP = 0, spreadSigma = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        covariance += (pressure[i] - meanP) * (sigma[i] - meanSigma);
+        spreadP += (pressure[i] - meanP) * (pressure[i] - meanP);
+        spreadSigma += (sigma[i] - meanSigma) * (sigma[i] - meanSigma);
+    }
+    EXPECT_GT(covariance / std::sqrt(spreadP * spreadSigma), 0.9); // P follows the bunching
 }
 
 // A closed tank full of water at rest (walls all round, `open ()`, no free surface) with
