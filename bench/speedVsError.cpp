@@ -231,7 +231,10 @@ std::vector<SweepCase> sweepCases()
            {{solution, "corrections.shifting.coefficient", "4"},
             {solution, "corrections.shifting.maxShift", "0.1"}}},
           {"pressureGradient symmetric", {{"system/isphSchemes", "pressureGradient", "symmetric"}}},
-          {"wallPressure solved", {{"system/isphSchemes", "wallPressure", "solved"}}}},
+          {"wallPressure solved", {{"system/isphSchemes", "wallPressure", "solved"}}},
+          {"nCorr 0 + densityInvariance 0.01",
+           {{solution, "incompressibility.nCorrectors", "0"},
+            {solution, "incompressibility.densityInvariance", "0.01"}}}},
          [](const TutorialCase& tutorial, scalar dp)
          {
              testing::StandingWaveGeometry geo;
