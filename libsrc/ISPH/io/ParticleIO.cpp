@@ -481,8 +481,24 @@ void checkBinaryData(const std::string& path)
             break;
         }
     }
+    // The data begin at the '_' right after the <AppendedData ...> tag. VTK scans on to the
+    // first '_' it meets; without one there it takes its block headers from elsewhere (an
+    // allocation of 7.8 GB, found by fuzzParticleFile after 688 367 executions).
+    if (appended != std::string::npos)
+    {
+        const std::size_t tagEnd = head.find('>', appended);
+        const std::size_t first = tagEnd == std::string::npos
+                                      ? std::string::npos
+                                      : head.find_first_not_of(" \t\r\n", tagEnd + 1);
+        if (marker == std::string::npos || first != marker)
+        {
+            throw FatalError(path + ":" + std::to_string(lineOf(head, appended)) +
+                             ": truncated or corrupted: the <AppendedData> element does not "
+                             "start with the '_' that marks the start of its data");
+        }
+    }
     const bool raw =
-        appended != std::string::npos && marker != std::string::npos &&
+        appended != std::string::npos &&
         head.substr(appended, marker - appended).find("encoding=\"raw\"") != std::string::npos;
     const std::string xml = appended == std::string::npos ? head : head.substr(0, appended);
     const std::uint64_t start = raw ? marker + 1 : 0;

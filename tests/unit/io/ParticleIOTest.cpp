@@ -555,6 +555,30 @@ TEST(ParticleIO, AppendedOffsetThatIsNotAWholeNumberIsRefusedNamingTheLine)
     fs::remove_all(file.dir);
 }
 
+// The appended data start at the '_' right after the <AppendedData> tag. Without it VTK
+// scans on for the first '_' and reads its block headers from wherever that leaves it (with
+// none in the file, fuzzParticleFile's input made it allocate 7.8 GB); with a '_' later in the
+// data it would read every array shifted. Both are refused, naming the line of the tag.
+TEST(ParticleIO, AppendedDataWithoutItsStartMarkerIsRefusedNamingTheLine)
+{
+    const AppendedFile file = appendedFile("appendedMarker");
+    const std::size_t tag = file.bytes.find("<AppendedData");
+    ASSERT_NE(tag, std::string::npos);
+    const std::size_t marker = file.bytes.find('_', tag);
+    ASSERT_NE(marker, std::string::npos);
+    const std::string expected = file.path + ":" + lineAt(file.bytes, tag) +
+                                 ": truncated or corrupted: the <AppendedData> element does not "
+                                 "start with the '_' that marks the start of its data";
+    std::string withoutMarker = file.bytes;
+    withoutMarker.erase(marker, 1);
+    expectRefused(file.path, withoutMarker, expected, "no '_' before the appended data");
+    std::string markerLater = file.bytes;
+    markerLater.replace(marker, 1, " ");
+    markerLater.insert(marker + 40, "_");
+    expectRefused(file.path, markerLater, expected, "the '_' inside the appended data");
+    fs::remove_all(file.dir);
+}
+
 TEST(ParticleIO, FailedWriteKeepsThePreviousFile)
 {
     const fs::path dir = freshDirectory("atomic");
