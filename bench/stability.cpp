@@ -518,6 +518,10 @@ std::vector<StabilityCase> stabilityCases()
                   {{solution, "incompressibility.nCorrectors", "0"}}),
         perturbed("perturbedStartSymmetric", "with eq. 7's pressure gradient as printed",
                   {{schemes, "pressureGradient", "symmetric"}}),
+        perturbed("perturbedStartDensityInvariance",
+                  "without the sweeps, with densityInvariance 0.01",
+                  {{solution, "incompressibility.nCorrectors", "0"},
+                   {solution, "incompressibility.densityInvariance", "0.01"}}),
     };
 }
 
