@@ -468,6 +468,18 @@ std::vector<StabilityCase> stabilityCases()
          {},
          {driftWithinTwice(1, "free-surface"), driftWithinTwice(2, "interface"),
           restingSpeed(1e-3 * std::sqrt(9.81 * 0.2)), mudLayerStays}},
+        {"stillWaterMud60DensityInvariance",
+         "waveMud/stillWaterMud",
+         "the still water-mud tank (dp 0.01, implicit viscosity) for 60 s without the sweeps, "
+         "with densityInvariance 0.01",
+         0.01,
+         60,
+         {{control, "endTime", "60"},
+          {solution, "incompressibility.nCorrectors", "0"},
+          {solution, "incompressibility.densityInvariance", "0.01"}},
+         {},
+         {driftWithinTwice(1, "free-surface"), driftWithinTwice(2, "interface"),
+          restingSpeed(1e-3 * std::sqrt(9.81 * 0.2)), mudLayerStays}},
         damBreak("damBreak3s",
                  "the dam break (a/20, maxCo 0.1, maxDeltaT 1e-3) to 3 s, through the impacts on "
                  "the far wall and back on the first",
