@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <unordered_map>
 
@@ -207,8 +206,7 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
     pressureGradient_.consistent =
         schemes_.getWordOrDefault("pressureGradient", {"symmetric", "consistent"}, "consistent") ==
         "consistent";
-    // controlDict: what a fluid particle that leaves the domain does (excludeParticlesOutside-
-    // Domain).
+    // controlDict: what a fluid particle that leaves the domain does (checkState).
     excludeOutside_ = runCase.controlDict().getWordOrDefault(
                           "particlesOutsideDomain", {"exclude", "stop"}, "exclude") == "exclude";
     // Where the projection sees the particles. The paper's r* = r^n + dt u* (endOfStep) puts
@@ -704,8 +702,7 @@ void IsphSolver::step(scalar dt)
     models_->constrainPositions(context);
     time_ += dt;
     ++stepIndex_;
-    excludeParticlesOutsideDomain(dt);
-    checkState();
+    checkState(dt);
     report_.step(time_, dt, lastIterations_, lastResidual_, particles_.size(), surfaceCount_);
 }
 
@@ -747,42 +744,73 @@ void IsphSolver::completeStartFile() const
     }
 }
 
-void IsphSolver::excludeParticlesOutsideDomain(scalar dt)
+void IsphSolver::checkState(scalar dt)
 {
-    // As DualSPHysics excludes its particles out of the domain: a fluid particle thrown out
-    // of constant/domain's box (a splash over a wall, a jet through the open top) leaves the
-    // run, named in the log, and the others go on; the run summary counts them and their
-    // mass. A particle that moved more than dp in its last step left by a blow-up, not a
-    // splash (eq. 11 keeps every particle to maxCo dp per step), and ends the run as do a
-    // boundary particle outside, a value that is not a number (checkState) and any particle
-    // outside with `particlesOutsideDomain stop`.
+    // After every step, one pass over the particles. A value that is not a number, or a
+    // boundary particle outside constant/domain's box, ends the run with a diagnosis. A fluid
+    // particle outside it is excluded, as DualSPHysics excludes its particles out of the
+    // domain (a splash over a wall, a jet through the open top), unless it moved more than dp
+    // in the step (eq. 11 keeps every particle to maxCo dp per step, so it left by a blow-up)
+    // or the case says `particlesOutsideDomain stop`.
     const std::size_t n = particles_.size();
     const scalar largestStep2 = domain_.dp * domain_.dp / (dt * dt);
-    const auto leaves = [&](std::size_t i)
+    std::vector<std::size_t> leaving;
+    for (std::size_t i = 0; i < n; ++i)
     {
-        return particles_.kind[i] == ParticleKind::fluid &&
-               particles_.u[i] * particles_.u[i] + particles_.w[i] * particles_.w[i] <=
-                   largestStep2 &&
-               invalidState(particles_, domain_, i) == outsideDomain;
-    };
-    std::size_t first = 0;
-    while (first < n && !leaves(first))
-    {
-        ++first;
+        const char* invalid = invalidState(particles_, domain_, i);
+        if (!invalid)
+        {
+            continue;
+        }
+        const bool fluid = particles_.kind[i] == ParticleKind::fluid;
+        if (invalid == outsideDomain && fluid && excludeOutside_ &&
+            particles_.u[i] * particles_.u[i] + particles_.w[i] * particles_.w[i] <= largestStep2)
+        {
+            leaving.push_back(i);
+            continue;
+        }
+        std::ostringstream message;
+        message << "the run blew up at time " << time_ << " (step " << stepIndex_
+                << "): " << kindName(particles_.kind[i]) << " particle " << particles_.id[i]
+                << " of phase '" << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i]
+                << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
+                << particles_.w[i] << ") and pressure " << particles_.p[i] << " "
+                << (invalid != outsideDomain ? "is not a number"
+                    : excludeOutside_ && fluid
+                        ? "left the domain (constant/domain), moving more than dp in its last "
+                          "step"
+                        : "left the domain (constant/domain)")
+                << "; last PPE solve: " << lastIterations_ << " iterations, residual "
+                << lastResidual_
+                << ". The time folders written so far are intact; lower maxCo or dp, or switch on "
+                   "corrections (collision, shifting) in system/isphSolution";
+        throw FatalError(message.str());
     }
-    if (!excludeOutside_ || first == n)
+    if (!leaving.empty())
     {
-        return;
+        excludeParticles(leaving);
     }
-    std::vector<std::size_t> kept(first);
-    std::iota(kept.begin(), kept.end(), std::size_t{0});
-    for (std::size_t i = first; i < n; ++i)
+}
+
+void IsphSolver::excludeParticles(const std::vector<std::size_t>& leaving)
+{
+    const std::size_t n = particles_.size();
+    if (particles_.count(ParticleKind::fluid) == leaving.size())
     {
-        if (!leaves(i))
+        throw FatalError("every fluid particle has left the domain (constant/domain) by time " +
+                         formatScalar(time_));
+    }
+    std::vector<std::size_t> kept;
+    kept.reserve(n - leaving.size());
+    auto next = leaving.begin(); // increasing, as checkState found them
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (next == leaving.end() || *next != i)
         {
             kept.push_back(i);
             continue;
         }
+        ++next;
         ++excludedParticles_;
         excludedMass_ += particles_.mass[i];
         log_ << "Excluded fluid particle " << particles_.id[i] << " of phase '"
@@ -790,11 +818,6 @@ void IsphSolver::excludeParticlesOutsideDomain(scalar dt)
              << stepIndex_ << "): it left the domain (constant/domain) at (" << particles_.x[i]
              << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
              << particles_.w[i] << ")\n";
-    }
-    if (particles_.count(ParticleKind::fluid) == n - kept.size())
-    {
-        throw FatalError("every fluid particle has left the domain (constant/domain) by time " +
-                         formatScalar(time_));
     }
     particles_.reorder(kept);
     if (viscousStep_)
@@ -805,35 +828,6 @@ void IsphSolver::excludeParticlesOutsideDomain(scalar dt)
     scratch_.resize(kept.size());
     fields_.resize(kept.size());
     setViscosity();
-}
-
-void IsphSolver::checkState() const
-{
-    const std::size_t n = particles_.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const char* invalid = invalidState(particles_, domain_, i);
-        if (!invalid)
-        {
-            continue;
-        }
-        std::ostringstream message;
-        message << "the run blew up at time " << time_ << " (step " << stepIndex_
-                << "): " << kindName(particles_.kind[i]) << " particle " << particles_.id[i]
-                << " of phase '" << phases_[particles_.phase[i]].name << "' at (" << particles_.x[i]
-                << " " << particles_.z[i] << ") with velocity (" << particles_.u[i] << " "
-                << particles_.w[i] << ") and pressure " << particles_.p[i] << " "
-                << (invalid != outsideDomain ? "is not a number"
-                    : excludeOutside_ && particles_.kind[i] == ParticleKind::fluid
-                        ? "left the domain (constant/domain), moving more than dp in its last "
-                          "step"
-                        : "left the domain (constant/domain)")
-                << "; last PPE solve: " << lastIterations_ << " iterations, residual "
-                << lastResidual_
-                << ". The time folders written so far are intact; lower maxCo or dp, or switch on "
-                   "corrections (collision, shifting) in system/isphSolution";
-        throw FatalError(message.str());
-    }
 }
 
 void IsphSolver::write()

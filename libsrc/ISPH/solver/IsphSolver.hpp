@@ -76,11 +76,14 @@ private:
     /// state only), so that every time folder carries the same arrays; the particle state in
     /// it is left as it was. A file that cannot be rewritten only gives a warning.
     void completeStartFile() const;
-    /// Takes the fluid particles that have left the domain in a step of `dt` out of the run
-    /// (DualSPHysics' excluded particles), unless they moved more than dp in it (a blow-up)
-    /// or with `particlesOutsideDomain stop` (controlDict).
-    void excludeParticlesOutsideDomain(scalar dt);
-    void checkState() const;
+    /// After a step of `dt`: ends the run with a diagnosis on a value that is not a number or
+    /// a particle outside the domain, except the fluid particles that left it at no more than
+    /// dp per step, which are excluded (DualSPHysics' excluded particles) unless the
+    /// controlDict says `particlesOutsideDomain stop`.
+    void checkState(scalar dt);
+    /// Takes the particles at the indices `leaving` (increasing) out of the run, each named in
+    /// the log and counted for the run summary.
+    void excludeParticles(const std::vector<std::size_t>& leaving);
     void setViscosity();
     void updateNeighbours();
     /// u <- u - dt grad(pressure)/rho; `projection`: the step's projection (else a sweep).
