@@ -53,8 +53,10 @@ inline std::vector<std::vector<double>> readDataRows(const std::string& path)
     return rows;
 }
 
-/// Water at rest in a tank: the pressure against rho g (eta - z), eta the mean level of the
-/// free-surface particles (the fluid particles within dp/2 of the highest one).
+/// Water at rest in a tank: the pressure against rho g (eta + dp/2 - z), eta the mean level of
+/// the free-surface particles (the fluid particles within dp/2 of the highest one), whose
+/// centres lie half a spacing below the free surface (their Dirichlet pressure rho g dp/2,
+/// `freeSurface { surfacePressure halfSpacing; }`).
 struct HydrostaticErrors
 {
     scalar pressure = 0; // interior (z < eta - 2 dp) L2 error over rho g H
@@ -98,7 +100,7 @@ inline HydrostaticErrors hydrostaticErrors(const ParticleSet& particles, scalar 
     {
         if (particles.kind[i] == ParticleKind::fluid && particles.z[i] < eta - 2 * dp)
         {
-            const scalar exact = rho * g * (eta - particles.z[i]);
+            const scalar exact = rho * g * (eta + 0.5 * dp - particles.z[i]);
             squares += (particles.p[i] - exact) * (particles.p[i] - exact);
             ++interior;
         }

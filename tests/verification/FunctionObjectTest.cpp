@@ -118,10 +118,12 @@ TEST(FunctionObjects, ParticleTracksRecordsTheRunAndRestarts)
 // implicit viscosity, 2 s (2000 steps) at dp = 0.01 m. The aim is half of the paper's
 // "after modification" errors: free surface 1.65e-4 m, interface 2e-5 m, densities 0.35% (water)
 // and 0.065% (mud), each checked at every line of stillStateErrors.dat. Measured at 1.9 s: 5.4e-5
-// m, 6.1e-6 m, 0.035% and 0.020%. The bed pressure is 2.2% low (the paper's 0.01%): the Dirichlet
-// row P = 0 lies dp/2 below the free surface, so the water column is dp/2 short (rho_w g dp / 2 =
-// 49 Pa of 2137 Pa); checked at 2.3%. With `interfaceTreatment modified` the interface error is
-// 2.5e-5 m at 4 s, four times Hu & Adams' (README "Water over mud").
+// m, 6.1e-6 m, 0.035% and 0.020% with the paper's P = 0 on the surface particles, whose centres
+// lie dp/2 below the free surface, so that the water column was dp/2 short and the bed pressure
+// 2.2% low (rho_w g dp / 2 = 49 Pa of 2137 Pa; the paper's 0.01%). With the default half-spacing
+// surface pressure (session 17): 9.3e-6 m, 1.0e-5 m, 0.007% and 0.030%, and the bed pressure
+// +0.064% to +0.068% over the 2 s, checked at 0.1%. With `interfaceTreatment modified` the
+// interface error is 2.5e-5 m at 4 s, four times Hu & Adams' (README "Water over mud").
 TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrorsAndLayeredHydrostatic)
 {
     TutorialCase tutorial("waveMud/stillWaterMud");
@@ -139,7 +141,7 @@ TEST(FunctionObjects, StillWaterOverMudStaysWithinHalfThePaperErrorsAndLayeredHy
         EXPECT_LT(row[2], 2e-5) << "interface at t = " << row[0];
         EXPECT_LT(row[4], 0.35) << "water density at t = " << row[0];
         EXPECT_LT(row[5], 0.065) << "mud density at t = " << row[0];
-        EXPECT_LT(std::abs(row[6]), 2.3) << "bed pressure at t = " << row[0];
+        EXPECT_LT(std::abs(row[6]), 0.1) << "bed pressure at t = " << row[0];
     }
     // Two-fluid hydrostatics at t = 2 s: the least-squares slope dp/dz of each layer's
     // interior (more than 3 dp from the walls, the interface and the surface) is -rho g of

@@ -51,9 +51,11 @@ template <class Exact> void checkStartUpFlow(const std::string& name, Exact exac
 
 } // namespace
 
-// Water at rest, H = 0.2 m, dp = H/20, for 3 s: pressure against rho g (eta - z) with eta the
-// level of the free-surface particles (where P = 0 is imposed), interior L2 error <= 1% of
-// rho g H; free surface level (RMS deviation <= 0.3 dp); max |u| <= 1e-3 sqrt(g H).
+// Water at rest, H = 0.2 m, dp = H/20, for 3 s: pressure against rho g (eta + dp/2 - z) with eta
+// the level of the free-surface particles (whose centres lie half a spacing below the free
+// surface), interior L2 error <= 1% of rho g H (with the paper's P = 0 on the surface particles
+// it was 2.5%: the column dp/2 short); free surface level (RMS deviation <= 0.3 dp); max |u| <=
+// 1e-3 sqrt(g H).
 TEST(SolverVerification, HydrostaticTankStaysAtRest)
 {
     TutorialCase tutorial("verification/hydrostaticTank");
@@ -488,13 +490,18 @@ TEST(SolverVerification, PeriodicWaveKeepsItsPeriodAndDampsLessWhenFinerOrWithSo
 // (`densityInvariance 0.01`) holds it (h/25, 0-8 s: 0.919 kept per period against the
 // sweeps' 0.933). On the periodicWave at dp = h/10 over 3 s, nCorrectors 0 with
 // densityInvariance 0.01 must keep at least 0.95 per period (measured 0.959, against 0.878
-// with the tutorial's three sweeps) and the period within 2.5% (measured -1.72%).
+// with the tutorial's three sweeps) and the period within 2.5% (measured -1.72%). Measured and
+// run with the paper's P = 0 on the surface particles (`surfacePressure zero`): with the
+// default half-spacing surface pressure the same wave keeps 0.934 (the sweeps 0.858), the
+// surface layer's pressure then resisting the steep wave's stretching of the surface row
+// (README.md, "Standing wave", session 17).
 TEST(SolverVerification, PeriodicWaveWithDensityInvarianceInPlaceOfTheSweepsDampsLess)
 {
     const StandingWaveRun run =
         runStandingWave(3, "verification/periodicWave", periodicWaveGeometry(),
                         {{"system/isphSolution", "incompressibility.nCorrectors", "0"},
-                         {"system/isphSolution", "incompressibility.densityInvariance", "0.01"}});
+                         {"system/isphSolution", "incompressibility.densityInvariance", "0.01"},
+                         {"system/isphSolution", "freeSurface.surfacePressure", "zero"}});
     ASSERT_FALSE(HasFatalFailure());
     EXPECT_GE(run.fit.keptPerPeriod(), 0.95);
     EXPECT_NEAR(run.fit.period(), run.theoryPeriod, 0.025 * run.theoryPeriod);
@@ -506,15 +513,21 @@ TEST(SolverVerification, PeriodicWaveWithDensityInvarianceInPlaceOfTheSweepsDamp
 // sqrt(1 - (w dt)^2 / 2): the loss per period is pi w dt / 2, 1.14% for the periodicWave
 // tutorial (w = 7.24 rad/s, dt = 1e-3 s). At r^n + dt u* / 2 (midStep, the default) the step
 // keeps the amplitude. Over 3 s at dp = h/10 the mode must keep more per period with midStep,
-// by between half and twice that prediction (measured: 0.880 against 0.865, 1.5%).
+// by between half and twice that prediction (measured: 0.880 against 0.865, 1.5%), with the
+// paper's P = 0 on the surface particles (`surfacePressure zero`). With the default half-spacing
+// surface pressure the gain is 0.29% (0.8585 against 0.8557): the loss of this steep wave is
+// then mostly the surface layer's (README.md, "Standing wave", session 17).
 TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
 {
     const ISPH::testing::StandingWaveGeometry geo = periodicWaveGeometry();
-    const StandingWaveRun midStep = runStandingWave(3, "verification/periodicWave", geo);
+    const StandingWaveRun midStep =
+        runStandingWave(3, "verification/periodicWave", geo,
+                        {{"system/isphSolution", "freeSurface.surfacePressure", "zero"}});
     ASSERT_FALSE(HasFatalFailure());
     const StandingWaveRun endOfStep =
         runStandingWave(3, "verification/periodicWave", geo,
-                        {{"system/isphSchemes", "intermediatePositions", "endOfStep"}});
+                        {{"system/isphSchemes", "intermediatePositions", "endOfStep"},
+                         {"system/isphSolution", "freeSurface.surfacePressure", "zero"}});
     ASSERT_FALSE(HasFatalFailure());
     const scalar omega = 2 * M_PI / midStep.theoryPeriod;
     const scalar predicted = M_PI * omega * 1e-3 / 2;
@@ -526,10 +539,12 @@ TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
 // The first sloshing mode of the standing-wave tutorial (L = 2 m, h = 0.5 m, a = 0.01 m,
 // dp = h/25, the tutorial's isphSolution) over 4 periods (8 s): the period of the mode's
 // amplitude within 2% of linear theory (T = 1.9765 s) and the amplitude kept per period >= 95%.
-// DISABLED: it fails. With today's defaults (session 11: the wall-pair fix, no curvature
-// factor) -1.81% and 0.930 per period, noise floor 0.85% (1 thread); before the fix it passed
-// by a margin too thin to hold on every machine (-1.36%, 0.9506, floor 3.3%); with the
-// tutorial's earlier shifting -0.36%, 0.880 and 84%.
+// Measured (session 17, the surface particles' half-spacing pressure, 1 thread, 130 s): -1.25%,
+// 0.960 per period, kinetic-energy noise floor 0.64%. With the paper's P = 0 on the surface
+// particles (`surfacePressure zero`, the default until session 17) it fails: -1.81%, 0.933,
+// floor 0.85%; before the wall-pair fix of session 11 it passed by a margin too thin to hold on
+// every machine (-1.36%, 0.9506, floor 3.3%); with the tutorial's earlier shifting -0.36%,
+// 0.880 and 84%.
 // Before, with eq. 7 as printed, it failed: Measured with the tutorial's writeInterval 0.02 (mode
 // fit over 0-8 s, 1 thread, 176 s): period 1.7929 s (-9.3%), kept per period 0.87, kinetic-energy
 // noise floor 10% of its peak; over 0-4 s: -9.6%, 0.91. The surface layer goes unstable after
@@ -538,7 +553,7 @@ TEST(SolverVerification, PressureAtMidStepDoesNotDampTheWaveAsTheEndOfStepDoes)
 // "Standing wave". This test itself (writeInterval 0.04, 152 s): -8.65%, 0.869, floor 9.0%;
 // on the code as merged (the smooth wall pairs as an isphSchemes choice, 199 s): -8.74%, 0.902,
 // floor 9.0%.
-TEST(SolverVerification, DISABLED_StandingWaveKeepsPeriodAndAmplitude)
+TEST(SolverVerification, StandingWaveKeepsPeriodAndAmplitude)
 {
     const StandingWaveRun run = runStandingWave(8);
     ASSERT_FALSE(HasFatalFailure());

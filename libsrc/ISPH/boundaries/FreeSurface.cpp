@@ -9,8 +9,12 @@
 namespace ISPH
 {
 
-FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0)
-    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0),
+FreeSurface::FreeSurface(const Dictionary& dict, scalar sigma0, vector g, scalar dp)
+    : gamma_(dict.getOrDefault<scalar>("densityRatio", 0.95)), sigma0_(sigma0), g_(g),
+      surfaceDepth_(dict.getWordOrDefault("surfacePressure", {"halfSpacing", "zero"},
+                                          "halfSpacing") == "halfSpacing"
+                        ? 0.5 * dp
+                        : 0.0),
       mirrorParticles_(dict.getOrDefault<bool>("mirrorParticles", true)),
       clampNegativePressure_(dict.getOrDefault<bool>("clampNegativePressure", true)),
       curvatureFactor_(dict.getOrDefault<bool>("curvatureFactor", false))
@@ -29,6 +33,7 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
     std::vector<std::uint8_t>& flag = fields.freeSurface;
     std::vector<scalar>& normalX = fields.surfaceNormalX;
     std::vector<scalar>& normalZ = fields.surfaceNormalZ;
+    std::vector<scalar>& surfacePressure = fields.surfacePressure;
     const auto n = static_cast<long>(particles.size());
     const scalar threshold = gamma_ * sigma0_;
     std::size_t flagged = 0;
@@ -39,6 +44,7 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
         flag[i] = surface ? 1 : 0;
         normalX[i] = 0;
         normalZ[i] = 0;
+        surfacePressure[i] = 0;
         if (!surface)
         {
             continue;
@@ -100,6 +106,12 @@ std::size_t FreeSurface::detect(const NeighbourList& list, const ParticleSet& pa
             normalX[i] = -gx / length;
             normalZ[i] = -gz / length;
         }
+        // The particle's centre lies surfaceDepth below the free surface (half a spacing on
+        // the lattice): P_s = rho0 (-g . n) surfaceDepth, the hydrostatic pressure of that
+        // column (rho0 = m sigma0, the phase's density; 0 where the normal points down).
+        const scalar rho0 = particles.mass[i] * sigma0_;
+        surfacePressure[i] =
+            rho0 * std::max(0.0, -(g_.x * normalX[i] + g_.z * normalZ[i])) * surfaceDepth_;
     }
     return flagged;
 }
@@ -117,7 +129,7 @@ void FreeSurface::completeSupport(const NeighbourList& list, ParticleSet& partic
         if (mirrorParticles_)
         {
             forEachMirror(list, particles, fields, static_cast<std::size_t>(i),
-                          [&](std::size_t, scalar, scalar, scalar, scalar W, scalar)
+                          [&](std::size_t, scalar, scalar, scalar, scalar W, scalar, std::size_t)
                           { completedSigma_[i] += W; });
         }
         fields.curvature[i] = fields.freeSurface[i] && curvatureFactor_

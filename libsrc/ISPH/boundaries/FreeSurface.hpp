@@ -1,11 +1,13 @@
 #pragma once
 // Free-surface detection (paper section 3.1, eq. 15): a particle whose density
 // rho* = m sigma* at the intermediate positions satisfies rho* <= gamma rho0, i.e.
-// sigma* <= gamma sigma0, is a free-surface particle and gets the Dirichlet condition P = 0.
+// sigma* <= gamma sigma0, is a free-surface particle and gets a Dirichlet condition on the
+// pressure (`surfacePressure`, below).
 // Only fluid particles are tested. The freeSurface sub-dictionary of system/isphSolution
 // switches it on:
 //   freeSurface { densityRatio 0.95; mirrorParticles true; clampNegativePressure true;
-//                 curvatureFactor false; velocityFilter quadratic; velocityFilterTime 0.02; }
+//                 curvatureFactor false; surfacePressure halfSpacing;
+//                 velocityFilter quadratic; velocityFilterTime 0.02; }
 // (the last two: FreeSurfaceVelocityFilter.hpp).
 
 #include "ISPH/dictionary/Dictionary.hpp"
@@ -25,11 +27,17 @@ public:
     /// Reads `densityRatio` (gamma of eq. 15, default 0.95, in (0, 1)), `mirrorParticles` and
     /// `clampNegativePressure` (default true) and `curvatureFactor` (default false; the paper's
     /// eq. 18 has it) from the freeSurface sub-dictionary of system/isphSolution.
-    FreeSurface(const Dictionary& dict, scalar sigma0);
+    /// `surfacePressure` (default halfSpacing): the Dirichlet pressure of a surface particle,
+    /// `halfSpacing` the hydrostatic pressure of the half spacing of fluid between its centre
+    /// and the free surface, rho0 (-g . n) dp/2, or `zero`, the paper's P = 0 (eq. 16), which
+    /// leaves the whole column dp/2 short: the still water-mud bed pressure 2.2% low at
+    /// dp = 0.01 m (README.md, "Water over mud").
+    FreeSurface(const Dictionary& dict, scalar sigma0, vector g, scalar dp);
 
     /// Flags the particles (fields.freeSurface) and gives the flagged ones their outward
     /// normal n = -grad sigma / |grad sigma| (fluid reflected through a wall completes it
-    /// there); returns the number flagged.
+    /// there) and their Dirichlet pressure (fields.surfacePressure); returns the number
+    /// flagged.
     std::size_t detect(const NeighbourList& list, const ParticleSet& particles,
                        ParticleFields& fields) const;
 
@@ -56,6 +64,8 @@ public:
 private:
     scalar gamma_;
     scalar sigma0_;
+    vector g_;
+    scalar surfaceDepth_; // of the surface particles' centres below the free surface (m)
     bool mirrorParticles_;
     bool clampNegativePressure_;
     bool curvatureFactor_; // eq. 18's factor on the surface particles' pressure gradient

@@ -4,8 +4,9 @@
 // A particle i next to the free surface misses the part of its support that lies beyond the
 // surface. Mirror particles fill it: the fluid neighbours j of i (and i itself) reflected
 // through the surface plane of the nearest free-surface particle s (the plane through r_s
-// with its outward normal n_s), carrying the antisymmetric pressure P_j' = -P_j, so that
-// P = 0 holds on the surface and a linear pressure (hydrostatics) is continued exactly. Only
+// with its outward normal n_s), carrying the pressure antisymmetric about the plane's,
+// P_j' = 2 P_s - P_j (eq. 16's -P_j where P_s = 0), so that P = P_s holds on the plane and a
+// linear pressure (hydrostatics) is continued exactly. Only
 // images of particles below the plane that land inside the support of i, and not behind the
 // surface of the nearest wall, count (surface particles themselves lie on the surface and are
 // not imaged). The Poisson row
@@ -20,12 +21,12 @@
 namespace ISPH
 {
 
-/// Calls visit(j, ex, ez, d, W, dWdr) for every mirror image j' of particle i (j == i for the
-/// image of i itself), with e = (r_i - r_j') / d, d = |r_i - r_j'| and the (normalised) kernel
-/// value and derivative at d. Nothing is visited when i has no surface neighbour and is not
-/// on the surface itself (a surface particle is reflected through its own plane, without an
-/// image of itself: P_s = 0). Callers visit only when the case has mirror particles on
-/// (FreeSurface::mirrorParticles).
+/// Calls visit(j, ex, ez, d, W, dWdr, s) for every mirror image j' of particle i (j == i for
+/// the image of i itself), with e = (r_i - r_j') / d, d = |r_i - r_j'|, the (normalised) kernel
+/// value and derivative at d, and s the surface particle whose plane reflects. Nothing is visited
+/// when i has no surface neighbour and is not on the surface itself (a surface particle is
+/// reflected through its own plane, without an image of itself: its P_s holds there). Callers visit
+/// only when the case has mirror particles on (FreeSurface::mirrorParticles).
 template <class Visit>
 void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
                    const ParticleFields& fields, std::size_t i, Visit visit)
@@ -97,7 +98,7 @@ void forEachMirror(const NeighbourList& list, const ParticleSet& particles,
         }
         scalar W, dWdr;
         list.kernel().evaluate(d, W, dWdr);
-        visit(j, ex / d, ez / d, d, W, dWdr * scale);
+        visit(j, ex / d, ez / d, d, W, dWdr * scale, s);
     };
     if (!onSurface)
     {

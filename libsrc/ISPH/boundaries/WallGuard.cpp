@@ -8,7 +8,8 @@ namespace ISPH
 namespace
 {
 const bool registered = ParticleModelRegistry::add(
-    "wallGuard", [](const ModelSetup& setup) -> std::unique_ptr<ParticleModel>
+    "wallGuard",
+    [](const ModelSetup& setup) -> std::unique_ptr<ParticleModel>
     { return std::make_unique<WallGuard>(setup.dict, setup.discretisation.dp()); });
 } // namespace
 

@@ -19,6 +19,9 @@ struct ParticleFields
     std::vector<std::uint8_t> freeSurface; // 1 where eq. 15 flags the particle
     std::vector<scalar> surfaceNormalX;    // outward unit normal of free-surface particles
     std::vector<scalar> surfaceNormalZ;
+    // the Dirichlet pressure of free-surface particles (Pa): the column of fluid between the
+    // particle's centre and the free surface (boundaries/FreeSurface.hpp); 0 elsewhere
+    std::vector<scalar> surfacePressure;
     std::vector<scalar> curvature; // eq. 18's curvature factor of free-surface particles
     std::vector<scalar> mu;        // dynamic viscosity (Pa s)
     // eq. 21's colour, only in a case with two phases and `interfaceTreatment modified`
@@ -27,7 +30,8 @@ struct ParticleFields
 
     void resize(std::size_t n)
     {
-        for (auto* array : {&sigma, &surfaceNormalX, &surfaceNormalZ, &curvature, &mu})
+        for (auto* array :
+             {&sigma, &surfaceNormalX, &surfaceNormalZ, &surfacePressure, &curvature, &mu})
         {
             array->resize(n, 0.0);
         }

@@ -159,6 +159,12 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
     identityRows_ = fixedNumbering ? surface_.size() : 0;
     solvedSinceAssembly_ = false;
     correctedSinceAssembly_ = false;
+    surfaceSource_.setZero(rows_);
+    surfaceValue_.resize(surface_.size());
+    for (std::size_t s = 0; s < surface_.size(); ++s)
+    {
+        surfaceValue_[s] = fields.surfacePressure[surface_[s]];
+    }
 
     // Pass 1: row lengths (the diagonal plus the unknown neighbours).
     rowLength_.resize(static_cast<std::size_t>(rows_));
@@ -197,11 +203,14 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
         const int diagonalAt = at++;
         if (dirichletRow_[i])
         {
-            inner[diagonalAt] = row; // a free-surface particle in the fixed numbering: P = 0
+            // A free-surface particle in the fixed numbering: P = P_s.
+            inner[diagonalAt] = row;
             value[diagonalAt] = 1.0;
+            surfaceSource_[row] = fields.surfacePressure[i];
             continue;
         }
         scalar diagonal = 0;
+        scalar surfaceSource = 0; // the Dirichlet values' terms, moved to the right-hand side
         const bool boundaryRow = row >= fluidRows_;
         for (int k = list.start[i]; k < list.start[i + 1]; ++k)
         {
@@ -220,35 +229,43 @@ void PressurePoissonEquation::assemble(const NeighbourList& list, const Particle
                 value[at] = -weight;
                 ++at;
             }
+            else
+            {
+                surfaceSource += weight * fields.surfacePressure[j]; // w (P_i - P_s)
+            }
         }
         // Mirror particles beyond the free surface (eqs. 17, 19): the image j' of neighbour j
-        // has P_j' = -P_j, so its term w (P_i + P_j) adds w to the diagonal and +w to column j.
+        // through the plane of surface particle s has P_j' = 2 P_s - P_j, so its term
+        // w (P_i + P_j - 2 P_s) adds w to the diagonal, +w to column j and 2 w P_s to the
+        // right-hand side.
         if (mirrors && !boundaryRow)
         {
-            forEachMirror(list, particles, fields, i,
-                          [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr)
-                          {
-                              const scalar weight =
-                                  laplacianWeight(particles, fields, i, j, d, dWdr);
-                              diagonal += weight;
-                              if (j == static_cast<std::size_t>(i))
-                              {
-                                  diagonal += weight;
-                                  return;
-                              }
-                              const int column = hasColumn(static_cast<int>(j)) ? rowOf_[j] : -1;
-                              for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
-                              {
-                                  if (inner[a] == column)
-                                  {
-                                      value[a] += weight;
-                                      break;
-                                  }
-                              }
-                          });
+            forEachMirror(
+                list, particles, fields, i,
+                [&](std::size_t j, scalar, scalar, scalar d, scalar, scalar dWdr, std::size_t plane)
+                {
+                    const scalar weight = laplacianWeight(particles, fields, i, j, d, dWdr);
+                    surfaceSource += 2 * weight * fields.surfacePressure[plane];
+                    diagonal += weight;
+                    if (j == static_cast<std::size_t>(i))
+                    {
+                        diagonal += weight;
+                        return;
+                    }
+                    const int column = hasColumn(static_cast<int>(j)) ? rowOf_[j] : -1;
+                    for (int a = diagonalAt + 1; a < at && column >= 0; ++a)
+                    {
+                        if (inner[a] == column)
+                        {
+                            value[a] += weight;
+                            break;
+                        }
+                    }
+                });
         }
         inner[diagonalAt] = row;
         value[diagonalAt] = diagonal > 0 ? diagonal : 1.0; // an isolated unknown: P_i = 0
+        surfaceSource_[row] = diagonal > 0 ? surfaceSource : 0.0;
         // Eigen expects increasing column indices within a row: insertion sort (short rows).
         for (int a = outer[row] + 1; a < outer[row + 1]; ++a)
         {
@@ -391,23 +408,29 @@ void PressurePoissonEquation::setSource(const NeighbourList& list, const Particl
     }
 }
 
+void PressurePoissonEquation::addSurfacePressure()
+{
+    rhs_ += surfaceSource_;
+}
+
 LinearSolver::SolveResult PressurePoissonEquation::solve(std::vector<scalar>& pressure)
 {
-    return solveWith(*solver_, solvedSinceAssembly_, controls_, pressure);
+    return solveWith(*solver_, solvedSinceAssembly_, controls_, pressure, true);
 }
 
 LinearSolver::SolveResult PressurePoissonEquation::solveCorrection(std::vector<scalar>& increment)
 {
     return correctionSolver_
                ? solveWith(*correctionSolver_, correctedSinceAssembly_, correctionControls_,
-                           increment)
-               : solveWith(*solver_, solvedSinceAssembly_, correctionControls_, increment);
+                           increment, false)
+               : solveWith(*solver_, solvedSinceAssembly_, correctionControls_, increment, false);
 }
 
 LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solver,
                                                              bool& solvedThisMatrix,
                                                              const LinearSolver::Controls& controls,
-                                                             std::vector<scalar>& pressure)
+                                                             std::vector<scalar>& pressure,
+                                                             bool surfaceValues)
 {
     if (solvedThisMatrix)
     {
@@ -431,9 +454,9 @@ LinearSolver::SolveResult PressurePoissonEquation::solveWith(LinearSolver& solve
     {
         pressure[particleOf_[row]] = x_[row] - mean;
     }
-    for (int i : surface_)
+    for (std::size_t s = 0; s < surface_.size(); ++s)
     {
-        pressure[i] = 0;
+        pressure[surface_[s]] = surfaceValues ? surfaceValue_[s] : 0.0;
     }
     for (int b : unsolvedBoundary_)
     {
@@ -589,11 +612,14 @@ void addPressureAcceleration(const NeighbourList& list, const ParticleSet& parti
         {
             forEachMirror(
                 list, particles, fields, i,
-                [&](std::size_t j, scalar ex, scalar ez, scalar d, scalar, scalar dWdr)
+                [&](std::size_t j, scalar ex, scalar ez, scalar d, scalar, scalar dWdr,
+                    std::size_t plane)
                 {
                     const scalar ratio = interfaceDistanceRatio(particles, fields, i, j);
+                    // P_j' = 2 P_s - P_j (an increment is 0 on the surface: -P_j, eq. 16).
                     const scalar average =
-                        interfacePressure(ratio, rhoI, particles.rho[j], pressure[i], -pressure[j]);
+                        interfacePressure(ratio, rhoI, particles.rho[j], pressure[i],
+                                          2 * pressure[plane] - pressure[j]);
                     const scalar c = curvature * pairCoefficient(sigmaI, fields.sigma[j], dWdr);
                     gx += c * average * ex;
                     gz += c * average * ez;

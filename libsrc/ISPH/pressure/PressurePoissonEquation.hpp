@@ -3,11 +3,14 @@
 // eqs. 9-10 (with eq. 24's interface factor k = 1 for one phase):
 //   sum_j 2 A_ij / r_ij (P_i - P_j) / (rho_i + rho_j) = (1/dt) div(u*)_i / sigma_i
 // The unknowns are the fluid particles off the free surface; free-surface particles are
-// Dirichlet nodes P = 0 (section 3.1). For a solver that reuses its set-up across matrices
-// (LinearSolver::reusesAcrossMatrices, BoomerAMG's reuseHierarchy) the numbering is kept fixed
-// instead: every fluid particle has a row, a free-surface particle an identity row, so that a
-// particle keeps its row from step to step until the particles are reordered. The wall and dummy
-// particles (section 3.3) carry the Neumann condition of the projection, u^{n+1}.n = u_wall.n, i.e.
+// Dirichlet nodes (section 3.1) of pressure P_s = fields.surfacePressure: the paper's P = 0, or
+// by default the hydrostatic pressure of the half spacing between the particle's centre and
+// the free surface (boundaries/FreeSurface.hpp). The increments of eq. 12's sweeps are 0 there. For
+// a solver that reuses its set-up across matrices (LinearSolver::reusesAcrossMatrices, BoomerAMG's
+// reuseHierarchy) the numbering is kept fixed instead: every fluid particle has a row, a
+// free-surface particle an identity row, so that a particle keeps its row from step to step until
+// the particles are reordered. The wall and dummy particles (section 3.3) carry the Neumann
+// condition of the projection, u^{n+1}.n = u_wall.n, i.e.
 //   grad P . n = rho (u* - u_wall) . n / dt     (plus the hydrostatic rho (g.t) along the wall),
 // G_fb for fluid f next to boundary particle b (neumannPressureDifference). Written with
 // positive weights w_ij = -2 A_ij / (r_ij (rho_i + rho_j)) the rows are
@@ -95,10 +98,11 @@ public:
                    const DensityInvariance* density = nullptr);
 
     /// Solves with the `p` solver, starting from `pressure` (warm start) and writing the
-    /// solution back into it for the unknown particles; free-surface particles get 0, and so
-    /// do the boundary particles whose pressure is not solved.
+    /// solution back into it for the unknown particles; free-surface particles get their
+    /// Dirichlet value P_s, and the boundary particles whose pressure is not solved 0.
     LinearSolver::SolveResult solve(std::vector<scalar>& pressure);
-    /// The same for a pressure increment of a correction sweep, with the `pCorr` solver.
+    /// The same for a pressure increment of a correction sweep, with the `pCorr` solver; the
+    /// increment is 0 on the free surface.
     LinearSolver::SolveResult solveCorrection(std::vector<scalar>& increment);
 
     std::size_t unknowns() const { return static_cast<std::size_t>(rows_); }
@@ -107,6 +111,11 @@ public:
     scalar divergenceRms() const { return divergenceRms_; }
     const LinearSolver& solver() const { return *solver_; }
     const LinearSolver::Controls& correctionControls() const { return correctionControls_; }
+    /// Adds the surface particles' Dirichlet values P_s (fields.surfacePressure at assembly)
+    /// to the right-hand side of setSource: the projection's, whose pressure is P_s on the
+    /// surface (solve), not the sweeps', whose increment is 0 there (solveCorrection).
+    void addSurfacePressure();
+
     /// The assembled system, for tests: matrix, right-hand side, particle -> row (-1 if none).
     const LinearSolver::SparseMatrix& matrix() const { return matrix_; }
     const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -124,13 +133,17 @@ private:
     /// has solved the current matrix before (and then records that it has).
     LinearSolver::SolveResult solveWith(LinearSolver& solver, bool& solvedThisMatrix,
                                         const LinearSolver::Controls& controls,
-                                        std::vector<scalar>& pressure);
+                                        std::vector<scalar>& pressure, bool surfaceValues);
 
     std::unique_ptr<LinearSolver> solver_;
     std::unique_ptr<LinearSolver> correctionSolver_; // null: the sweeps use solver_
     LinearSolver::Controls controls_{}, correctionControls_{};
     LinearSolver::SparseMatrix matrix_;
     Eigen::VectorXd rhs_, x_;
+    // Per row: the terms of the surface particles' Dirichlet values (fields.surfacePressure)
+    // and of the mirrors' 2 P_s (addSurfacePressure).
+    Eigen::VectorXd surfaceSource_;
+    std::vector<scalar> surfaceValue_;       // per surface_ entry: its Dirichlet value
     std::vector<int> rowOf_;                 // particle -> row, -1 when not an unknown
     std::vector<int> particleOf_;            // row -> particle
     std::vector<int> surface_;               // the Dirichlet (free-surface) fluid particles

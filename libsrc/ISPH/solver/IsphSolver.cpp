@@ -194,7 +194,8 @@ IsphSolver::IsphSolver(const Case& runCase, std::ostream& log)
                                                                         : WallPressure::pairwise);
     if (solution_.isDict("freeSurface"))
     {
-        freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0());
+        freeSurface_.emplace(solution_.subDict("freeSurface"), discretisation_.sigma0(), g_,
+                             domain_.dp);
         surfaceFilter_.emplace(solution_.subDict("freeSurface"), domain_.dp, mag(g_));
     }
     pressureGradient_.mirrorParticles = freeSurface_ && freeSurface_->mirrorParticles();
@@ -536,6 +537,7 @@ void IsphSolver::projection(scalar dt)
         ppe_->assemble(*neighbours_, particles_, fields_, freeSurface_ ? &*freeSurface_ : nullptr);
         ppe_->setSource(*neighbours_, particles_, fields_, particles_.u, particles_.w, dt, g_,
                         densityInvariance_.relaxation > 0 ? &densityInvariance_ : nullptr);
+        ppe_->addSurfacePressure();
     }
     const bool clamp = freeSurface_ && freeSurface_->clampNegativePressure();
     LinearSolver::SolveResult result;

@@ -29,7 +29,7 @@ struct SurfaceRow : ISPH::testing::LatticePatch
               "walls { tank { type tank; min (0 0); max (0.4 0.3); open (top); } }")
     {
         const FreeSurface surface(Dictionary::readString("densityRatio 0.95;", "freeSurface"),
-                                  discretisation.sigma0());
+                                  discretisation.sigma0(), vector{0, -9.81}, 0.01);
         flagged = surface.detect(list, particles, fields);
     }
 

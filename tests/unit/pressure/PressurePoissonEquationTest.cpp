@@ -93,14 +93,15 @@ const char* const periodicWaterBox =
 
 } // namespace
 
-// Residual of the hydrostatic pressure rho g (z_s - z) (z_s: the free-surface row, where P = 0)
-// relative to the row's diagonal times rho g dp: below 1e-6 in every row more than 2h from the
-// side walls (walls, surface and mirrors are exact there), below 1e-2 at the contact lines;
-// the solved pressure within 5e-4 rho g H everywhere. With `wallPressure solved` the wall and
-// dummy particles below the surface row are unknowns too, and their rows and pressures are
-// held to the same bounds. With a solver that reuses its set-up across matrices (`solvers`
-// given) the surface particles keep identity rows (the fixed numbering), and a second
-// assembly of the same state, solved on the first one's hierarchy, gives the same pressure.
+// Residual of the hydrostatic pressure rho g (z_s - z) (z_s = 0.2 m: the free surface, half a
+// spacing above the surface row, whose Dirichlet pressure is rho g dp/2) relative to the row's
+// diagonal times rho g dp: below 1e-6 in every row more than 2h from the side walls (walls, surface
+// and mirrors are exact there), below 1e-2 at the contact lines; the solved pressure within 5e-4
+// rho g H everywhere. With `wallPressure solved` the wall and dummy particles below the surface row
+// are unknowns too, and their rows and pressures are held to the same bounds. With a solver that
+// reuses its set-up across matrices (`solvers` given) the surface particles keep identity rows (the
+// fixed numbering), and a second assembly of the same state, solved on the first one's hierarchy,
+// gives the same pressure.
 static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers = nullptr)
 {
     TankAtRest setup;
@@ -132,7 +133,7 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
             particles.w[i] = g.z * dt; // u* = u^n + g dt from rest
         }
     }
-    FreeSurface surface(setup.surfaceDict, sigma0);
+    FreeSurface surface(setup.surfaceDict, sigma0, g, domain.dp);
     ASSERT_TRUE(surface.mirrorParticles());
     const std::size_t flagged = surface.detect(list, particles, fields);
     EXPECT_EQ(flagged, 40u); // the top row
@@ -141,7 +142,8 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
     PressurePoissonEquation ppe(setup.solvers, wallPressure);
     ppe.assemble(list, particles, fields, &surface);
     ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
-    const scalar surfaceLevel = 0.195;
+    ppe.addSurfacePressure();
+    const scalar surfaceLevel = 0.2;
     const bool fixedNumbering = ppe.solver().reusesAcrossMatrices();
     const std::size_t fluidUnknowns =
         particles.count(ParticleKind::fluid) - (fixedNumbering ? 0 : flagged);
@@ -198,6 +200,7 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
     {
         ppe.assemble(list, particles, fields, &surface);
         ppe.setSource(list, particles, fields, particles.u, particles.w, dt, g);
+        ppe.addSurfacePressure();
         std::vector<scalar> again(particles.size(), 0.0);
         EXPECT_TRUE(ppe.solve(again).converged);
         scalar change = 0;
@@ -442,7 +445,7 @@ TEST(PressurePoissonEquation, CurvatureFactorFollowsTheSurfaceOnlyWhenSwitchedOn
                                                        "curvatureFactor " +
                                                        (factor ? "true;" : "false;"),
                                                    "freeSurface"),
-                            discretisation.sigma0());
+                            discretisation.sigma0(), vector{0, -9.81}, domain.dp);
         ASSERT_GT(surface.detect(list, particles, fields), 0u);
         surface.completeSupport(list, particles, fields);
         scalar largest = 0;
