@@ -212,6 +212,60 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
     }
 }
 
+// The surface particles' Dirichlet pressure (FreeSurface::detect): on the flat surface of the
+// tank at rest, away from the side walls (their normal tilts at the contact lines), the
+// hydrostatic pressure of the half spacing above the centres, rho g dp / 2 = 49.05 Pa, to
+// 1e-9 of it; 0 with `surfacePressure zero` (the paper's eq. 16); 0 off the surface.
+TEST(PressurePoissonEquation, SurfaceParticlesGetTheHalfSpacingColumnsPressure)
+{
+    TankAtRest setup;
+    const Phases phases(setup.transport);
+    const vector g{0, -9.81};
+    BlockParticles builder(setup.blocks, phases, g);
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const Discretisation discretisation(setup.kernelDict, domain.dp);
+    discretisation.setMasses(particles, phases);
+    NeighbourList list(domain, discretisation.table());
+    list.setGradientScale(discretisation.gradientScale());
+    list.build(particles);
+    ParticleFields fields;
+    fields.resize(particles.size());
+    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                         fields.sigma);
+    const scalar column = 1000 * 9.81 * 0.5 * domain.dp;
+    for (const char* choice : {"halfSpacing", "zero"})
+    {
+        const FreeSurface surface(
+            Dictionary::readString(std::string("surfacePressure ") + choice + ";", "freeSurface"),
+            discretisation.sigma0(), g, domain.dp);
+        ASSERT_EQ(surface.detect(list, particles, fields), 40u) << choice;
+        const bool half = std::string(choice) == "halfSpacing";
+        std::size_t checked = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            const bool inner =
+                particles.x[i] > 3 * domain.dp && particles.x[i] < 0.4 - 3 * domain.dp;
+            if (!fields.freeSurface[i])
+            {
+                EXPECT_EQ(fields.surfacePressure[i], 0.0);
+            }
+            else if (inner)
+            {
+                EXPECT_NEAR(fields.surfacePressure[i], half ? column : 0.0, 1e-9 * column)
+                    << choice << " at x = " << particles.x[i];
+                ++checked;
+            }
+            else
+            {
+                EXPECT_GE(fields.surfacePressure[i], 0.0);
+                EXPECT_LE(fields.surfacePressure[i], half ? column * (1 + 1e-9) : 0.0);
+            }
+        }
+        EXPECT_EQ(checked, 34u) << choice;
+    }
+}
+
 TEST(PressurePoissonEquation, HydrostaticPressureSatisfiesEveryRowWithPairwiseWalls)
 {
     checkHydrostaticRows(WallPressure::pairwise);
