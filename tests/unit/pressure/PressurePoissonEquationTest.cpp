@@ -39,6 +39,31 @@ struct TankAtRest
         Dictionary::readString("p { solver BiCGSTAB; tolerance 1e-10; }", "solvers");
 };
 
+/// The tank of TankAtRest as the solver sets it up at rest: particles with their masses, the
+/// neighbour list and the number density (`setup.solvers` may still be changed).
+struct TankLattice
+{
+    TankAtRest setup;
+    const vector g{0, -9.81};
+    const Phases phases{setup.transport};
+    BlockParticles builder{setup.blocks, phases, g};
+    ParticleSet particles = builder.generate();
+    const Domain domain = builder.domain();
+    const Discretisation discretisation{setup.kernelDict, domain.dp};
+    NeighbourList list{domain, discretisation.table()};
+    ParticleFields fields;
+
+    TankLattice()
+    {
+        discretisation.setMasses(particles, phases);
+        list.setGradientScale(discretisation.gradientScale());
+        list.build(particles);
+        fields.resize(particles.size());
+        computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
+                             fields.sigma);
+    }
+};
+
 /// Water, rho 1000 kg/m^3, nu 1e-6 m^2/s.
 const Phases& water()
 {
@@ -104,27 +129,21 @@ const char* const periodicWaterBox =
 // gives the same pressure.
 static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers = nullptr)
 {
-    TankAtRest setup;
+    TankLattice tank;
+    TankAtRest& setup = tank.setup;
     if (solvers)
     {
         setup.solvers = Dictionary::readString(solvers, "solvers");
     }
-    const Phases phases(setup.transport);
-    const vector g{0, -9.81};
-    BlockParticles builder(setup.blocks, phases, g);
-    ParticleSet particles = builder.generate();
-    const Domain domain = builder.domain();
-    const Discretisation discretisation(setup.kernelDict, domain.dp);
+    const vector g = tank.g;
+    ParticleSet& particles = tank.particles;
+    const Domain& domain = tank.domain;
+    const Discretisation& discretisation = tank.discretisation;
     const scalar sigma0 = discretisation.sigma0();
-    discretisation.setMasses(particles, phases);
-    NeighbourList list(domain, discretisation.table());
-    list.setGradientScale(discretisation.gradientScale());
-    list.build(particles);
+    const NeighbourList& list = tank.list;
+    ParticleFields& fields = tank.fields;
 
     const scalar dt = 1e-3;
-    ParticleFields fields;
-    fields.resize(particles.size());
-    computeNumberDensity(list, discretisation.table(), sigma0, particles, fields.sigma);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         fields.mu[i] = 1e-3;
@@ -218,28 +237,17 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
 // 1e-9 of it; 0 with `surfacePressure zero` (the paper's eq. 16); 0 off the surface.
 TEST(PressurePoissonEquation, SurfaceParticlesGetTheHalfSpacingColumnsPressure)
 {
-    TankAtRest setup;
-    const Phases phases(setup.transport);
-    const vector g{0, -9.81};
-    BlockParticles builder(setup.blocks, phases, g);
-    ParticleSet particles = builder.generate();
-    const Domain domain = builder.domain();
-    const Discretisation discretisation(setup.kernelDict, domain.dp);
-    discretisation.setMasses(particles, phases);
-    NeighbourList list(domain, discretisation.table());
-    list.setGradientScale(discretisation.gradientScale());
-    list.build(particles);
-    ParticleFields fields;
-    fields.resize(particles.size());
-    computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
-                         fields.sigma);
+    TankLattice tank;
+    const ParticleSet& particles = tank.particles;
+    const Domain& domain = tank.domain;
+    ParticleFields& fields = tank.fields;
     const scalar column = 1000 * 9.81 * 0.5 * domain.dp;
     for (const char* choice : {"halfSpacing", "zero"})
     {
         const FreeSurface surface(
             Dictionary::readString(std::string("surfacePressure ") + choice + ";", "freeSurface"),
-            discretisation.sigma0(), g, domain.dp);
-        ASSERT_EQ(surface.detect(list, particles, fields), 40u) << choice;
+            tank.discretisation.sigma0(), tank.g, domain.dp);
+        ASSERT_EQ(surface.detect(tank.list, particles, fields), 40u) << choice;
         const bool half = std::string(choice) == "halfSpacing";
         std::size_t checked = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
