@@ -28,40 +28,15 @@ struct TankAtRest
 {
     Dictionary transport = Dictionary::readString("phases (water); water { rho 1000; nu 1e-6; }",
                                                   "constant/transportProperties");
-    Dictionary blocks = Dictionary::readString(
+    static constexpr const char* tank =
         "dp 0.01; fluid { water { type box; min (0 0); max (0.4 0.2); phase water; } }"
-        "walls { tank { type tank; min (0 0); max (0.4 0.3); } }",
-        "system/blockParticlesDict");
+        "walls { tank { type tank; min (0 0); max (0.4 0.3); } }";
+    Dictionary blocks = Dictionary::readString(tank, "system/blockParticlesDict");
     Dictionary kernelDict =
         Dictionary::readString("type hybrid; hOverDp 1.3; splineWeight 0.1;", "kernel");
     Dictionary surfaceDict = Dictionary::readString("densityRatio 0.95;", "freeSurface");
     Dictionary solvers =
         Dictionary::readString("p { solver BiCGSTAB; tolerance 1e-10; }", "solvers");
-};
-
-/// The tank of TankAtRest as the solver sets it up at rest: particles with their masses, the
-/// neighbour list and the number density (`setup.solvers` may still be changed).
-struct TankLattice
-{
-    TankAtRest setup;
-    const vector g{0, -9.81};
-    const Phases phases{setup.transport};
-    BlockParticles builder{setup.blocks, phases, g};
-    ParticleSet particles = builder.generate();
-    const Domain domain = builder.domain();
-    const Discretisation discretisation{setup.kernelDict, domain.dp};
-    NeighbourList list{domain, discretisation.table()};
-    ParticleFields fields;
-
-    TankLattice()
-    {
-        discretisation.setMasses(particles, phases);
-        list.setGradientScale(discretisation.gradientScale());
-        list.build(particles);
-        fields.resize(particles.size());
-        computeNumberDensity(list, discretisation.table(), discretisation.sigma0(), particles,
-                             fields.sigma);
-    }
 };
 
 /// Water, rho 1000 kg/m^3, nu 1e-6 m^2/s.
@@ -129,19 +104,19 @@ const char* const periodicWaterBox =
 // gives the same pressure.
 static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers = nullptr)
 {
-    TankLattice tank;
-    TankAtRest& setup = tank.setup;
+    TankAtRest setup;
     if (solvers)
     {
         setup.solvers = Dictionary::readString(solvers, "solvers");
     }
-    const vector g = tank.g;
+    const vector g{0, -9.81};
+    Scene tank(TankAtRest::tank, g); // the kernel of setup.kernelDict, water of setup.transport
     ParticleSet& particles = tank.particles;
     const Domain& domain = tank.domain;
-    const Discretisation& discretisation = tank.discretisation;
+    const Discretisation& discretisation = tank.around.discretisation;
     const scalar sigma0 = discretisation.sigma0();
-    const NeighbourList& list = tank.list;
-    ParticleFields& fields = tank.fields;
+    const NeighbourList& list = tank.around.list;
+    ParticleFields& fields = tank.around.fields;
 
     const scalar dt = 1e-3;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -237,17 +212,18 @@ static void checkHydrostaticRows(WallPressure wallPressure, const char* solvers 
 // 1e-9 of it; 0 with `surfacePressure zero` (the paper's eq. 16); 0 off the surface.
 TEST(PressurePoissonEquation, SurfaceParticlesGetTheHalfSpacingColumnsPressure)
 {
-    TankLattice tank;
+    const vector g{0, -9.81};
+    Scene tank(TankAtRest::tank, g);
     const ParticleSet& particles = tank.particles;
     const Domain& domain = tank.domain;
-    ParticleFields& fields = tank.fields;
+    ParticleFields& fields = tank.around.fields;
     const scalar column = 1000 * 9.81 * 0.5 * domain.dp;
     for (const char* choice : {"halfSpacing", "zero"})
     {
         const FreeSurface surface(
             Dictionary::readString(std::string("surfacePressure ") + choice + ";", "freeSurface"),
-            tank.discretisation.sigma0(), tank.g, domain.dp);
-        ASSERT_EQ(surface.detect(tank.list, particles, fields), 40u) << choice;
+            tank.around.discretisation.sigma0(), g, domain.dp);
+        ASSERT_EQ(surface.detect(tank.around.list, particles, fields), 40u) << choice;
         const bool half = std::string(choice) == "halfSpacing";
         std::size_t checked = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
